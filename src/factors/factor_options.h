@@ -1,0 +1,108 @@
+#pragma once
+// Every tunable of the factors (DESIGN.md section 3), with its default and the reason for it.
+// The factors' error is Σ w·ρ(r)/σ² over their residuals r (ρ the robust kernel, ρ(r) ≈ r²/2 near
+// zero, w a fixed per-residual weight), so σ sets the factor's weight against the others and the
+// kernel threshold stays in the residual's own units.
+#include "core/options.h"
+
+namespace df {
+
+struct PhotometricOptions {
+  double huber_delta = 0.1;   ///< [intensity in 0..1] Huber threshold (the tracker's, src/track)
+  double sigma = 1.0;         ///< [intensity] residual scale; 1: error in intensity² like the tracker
+  int uncertainty_power = 0;  ///< weight (b̄/b)^n by the network's proximity scale b: 0 off, 1 Laplace, 2 Gaussian
+  double max_uncertainty_weight = 10;  ///< cap of (b̄/b)^n, so that a few overconfident pixels cannot dominate
+  bool exact_image_gradient =
+      false;        ///< ∇I_j of the bilinear interpolant (exact) instead of sampled central differences
+  int threads = 2;  ///< worker threads over pixels (the machine has 2 cores)
+  /// Levels with fewer pixels per thread use fewer threads: fork-join latency costs more than
+  /// splitting saves below level 0 (docs/factors.md).
+  int min_pixels_per_thread = 16384;
+  int block_size = 96;  ///< pixels per Jacobian block for the blockᵀ·block rank update
+
+  void visit(OptionsVisitor& v) {
+    v.field("huber_delta", huber_delta, "Huber threshold on intensity residuals [0..1]");
+    v.field("sigma", sigma, "intensity residual scale; error = sum w*huber(r)/sigma^2");
+    v.field("uncertainty_power", uncertainty_power,
+            "per-pixel weight (mean b / b)^n from the network's log b: 0 off, 1, 2");
+    v.field("max_uncertainty_weight", max_uncertainty_weight, "cap of the uncertainty weight");
+    v.field("exact_image_gradient", exact_image_gradient,
+            "use the bilinear interpolant's own gradient of I_j (else sampled central differences)");
+    v.field("threads", threads, "worker threads over pixels, >= 1");
+    v.field("min_pixels_per_thread", min_pixels_per_thread, "use at most (pixels / this) threads, >= 1");
+    v.field("block_size", block_size, "pixels per Jacobian block in the Hessian accumulation, >= 1");
+  }
+  /// The threads used for a level of `pixels` pixels.
+  int threads_for(int pixels) const {
+    const int by_size = pixels / (min_pixels_per_thread > 0 ? min_pixels_per_thread : 1);
+    return by_size < 1 ? 1 : (by_size < threads ? by_size : threads);
+  }
+};
+
+struct GeometricOptions {
+  /// [m] Huber threshold and residual scale of the depth residuals. 0.5 rather than 0.1: a residual
+  /// in metres is smallest when every depth shrinks (the scale is free in monocular mapping), and at
+  /// 0.1 that pull dominated the `dfslam sfm` runs (docs/sfm.md: with pho+rep+geo the depth got
+  /// worse on 2 of 3 generated sequences; at 0.5 it improved on 3 of 4 datasets, the poses too).
+  double huber_delta = 0.5;
+  double sigma = 0.5;
+  int samples = 1000;        ///< pixels of keyframe i sampled uniformly (with replacement)
+  int seed = 0;              ///< seed of the sample set
+  bool resample = false;     ///< a new sample set at every linearisation (stochastic, see docs/factors.md)
+  int threads = 1;           ///< worker threads over samples (1000 samples: threading costs more than it gives)
+  int block_size = 96;       ///< samples per Jacobian block
+
+  void visit(OptionsVisitor& v) {
+    v.field("huber_delta", huber_delta, "Huber threshold on depth residuals [m]");
+    v.field("sigma", sigma, "depth residual scale [m]");
+    v.field("samples", samples, "number of sampled pixels of keyframe i, >= 1");
+    v.field("seed", seed, "seed of the pixel sample");
+    v.field("resample", resample, "draw a new pixel sample at every linearisation");
+    v.field("threads", threads, "worker threads over samples, >= 1");
+    v.field("block_size", block_size, "samples per Jacobian block, >= 1");
+  }
+};
+
+struct ReprojectionOptions {
+  double cauchy_scale = 4.0;  ///< [px] Cauchy scale on the reprojection distance (≈ matching noise of BRISK)
+  double sigma = 1.0;         ///< [px] reprojection residual scale
+
+  void visit(OptionsVisitor& v) {
+    v.field("cauchy_scale", cauchy_scale, "Cauchy scale on the reprojection distance [px]");
+    v.field("sigma", sigma, "reprojection residual scale [px]");
+  }
+};
+
+struct CodePriorOptions {
+  double sigma = 1.0;  ///< the latent space is trained towards N(0, I)
+
+  void visit(OptionsVisitor& v) { v.field("sigma", sigma, "standard deviation of the zero-mean code prior"); }
+};
+
+struct PosePriorOptions {
+  double sigma_translation = 1e-4;  ///< [m] small: the prior fixes the gauge
+  double sigma_rotation = 1e-4;     ///< [rad]
+
+  void visit(OptionsVisitor& v) {
+    v.field("sigma_translation", sigma_translation, "pose prior standard deviation of translation [m]");
+    v.field("sigma_rotation", sigma_rotation, "pose prior standard deviation of rotation [rad]");
+  }
+};
+
+struct FactorOptions {
+  PhotometricOptions photometric;
+  GeometricOptions geometric;
+  ReprojectionOptions reprojection;
+  CodePriorOptions code_prior;
+  PosePriorOptions pose_prior;
+
+  void visit(OptionsVisitor& v) {
+    v.section("photometric", photometric, "dense photometric factor");
+    v.section("geometric", geometric, "sparse geometric (depth consistency) factor");
+    v.section("reprojection", reprojection, "keypoint reprojection factor");
+    v.section("code_prior", code_prior, "zero-mean prior on every keyframe code");
+    v.section("pose_prior", pose_prior, "prior fixing the first keyframe's pose");
+  }
+};
+
+}  // namespace df

@@ -1,0 +1,161 @@
+#include "factors/photometric_factor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/robust_kernel.h"
+#include "factors/bilinear.h"
+#include "factors/dense_accumulator.h"
+#include "factors/depth_warp.h"
+#include "factors/relative_pose.h"
+
+namespace df {
+namespace {
+
+/// Everything one evaluation needs, at one set of values.
+template <typename S>
+struct PhotometricSetup {
+  const KeyframeLevel& li;
+  const KeyframeLevel& lj;
+  DepthWarp<S> warp;
+  Eigen::Matrix<S, Eigen::Dynamic, 1> code;
+  int C;
+  bool exact_gradient;
+
+  PhotometricSetup(const Keyframe& i, const Keyframe& j, int level, const Values& values, const std::vector<Key>& keys,
+                   bool exact)
+      : li(i.level(level)),
+        lj(j.level(level)),
+        warp(values.pose(keys[2]).inverse() * values.pose(keys[0]), li.camera, lj.camera, i.avg_depth()),
+        code(values.vector(keys[1]).cast<S>()),
+        C(i.code_size()),
+        exact_gradient(exact) {
+    if (code.size() != C)
+      throw std::invalid_argument("PhotometricFactor: code variable size differs from the keyframe's");
+  }
+
+  /// r(x) at pixel index idx; with gu, gv also ∂I_j/∂x̂. False where the pixel is skipped.
+  bool residual(int idx, typename DepthWarp<S>::Point* pt, S* r, S* gu, S* gv) const {
+    const int w = li.width();
+    const int x = idx % w, y = idx / w;
+    const S p = decode_proximity<S>(li.p0.data()[idx], li.jacobian(idx, C), code, C);
+    if (!warp.warp(S(x), S(y), p, pt)) return false;
+    if (!inside_interpolation_domain(lj.width(), lj.height(), pt->u, pt->v)) return false;
+    if (gu == nullptr) {
+      *r = S(li.image.data()[idx]) - sample_bilinear(lj.image, pt->u, pt->v);
+      return true;
+    }
+    const Eigen::Matrix<S, 3, 1> s = exact_gradient ? sample_bilinear_with_gradient(lj.image, pt->u, pt->v)
+                                                    : sample_bilinear3(lj.image, lj.gx, lj.gy, pt->u, pt->v);
+    *r = S(li.image.data()[idx]) - s[0];
+    *gu = s[1];
+    *gv = s[2];
+    return true;
+  }
+};
+
+}  // namespace
+
+PhotometricFactor::PhotometricFactor(Key pose_i, Key code_i, Key pose_j, std::shared_ptr<const Keyframe> i,
+                                     std::shared_ptr<const Keyframe> j, int level, const PhotometricOptions& options)
+    : Factor({pose_i, code_i, pose_j}), i_(std::move(i)), j_(std::move(j)), level_(level), options_(options) {
+  if (!i_ || !j_) throw std::invalid_argument("PhotometricFactor: null keyframe");
+  if (level < 0 || level >= i_->num_levels() || level >= j_->num_levels())
+    throw std::invalid_argument("PhotometricFactor: level " + std::to_string(level) + " missing");
+  if (!i_->has_depth()) throw std::invalid_argument("PhotometricFactor: keyframe i has no depth");
+  const KeyframeLevel& li = i_->level(level);
+  if (options_.uncertainty_power > 0 && li.has_uncertainty()) {
+    // Relative confidence (b̄/b)^n with b̄ the geometric mean of b over the level: fixed per pixel,
+    // so error() stays a function of the variables alone and its gradient is exact.
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < li.log_b.size(); ++k)
+      if (std::isfinite(li.log_b.data()[k])) sum += li.log_b.data()[k], ++n;
+    const double mean = n > 0 ? sum / n : 0.0;
+    weights_.resize(li.log_b.size());
+    for (std::size_t k = 0; k < weights_.size(); ++k) {
+      const double lb = li.log_b.data()[k];
+      weights_[k] =
+          std::isfinite(lb)
+              ? float(std::min(options_.max_uncertainty_weight, std::exp(options_.uncertainty_power * (mean - lb))))
+              : 0.f;
+    }
+  }
+}
+
+LinearFactor PhotometricFactor::linearize(const Values& values) const {
+  LinearFactor lf = zero_linear_factor(values);
+  const PhotometricSetup<float> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
+  const int C = s.C, count = s.li.width() * s.li.height();
+  const HuberKernel huber{options_.huber_delta};
+  const float inv_var = float(1.0 / (options_.sigma * options_.sigma));
+  const float* weights = weights_.empty() ? nullptr : weights_.data();
+  const DenseSystem sys = accumulate_dense(
+      count, 6 + C, options_.threads_for(count), options_.block_size, [&](int idx, float* a, float* b, double* error) {
+        DepthWarp<float>::Point pt;
+        float r, gu, gv;
+        if (!s.residual(idx, &pt, &r, &gu, &gv)) return false;
+        const float wx = (weights ? weights[idx] : 1.f) * inv_var;
+        *error += double(wx) * huber.loss(double(r));
+        const float scale = std::sqrt(wx * huber.weight(r));
+        // r = I_i − I_j(x̂): ∂r/∂x̂ = −∇I_j.
+        const Eigen::Vector3f gq = s.warp.through_projection(pt, -gu, -gv);
+        s.warp.write_jacobian(pt, gq, s.li.jacobian(idx, C), C, scale, a, a + 6, nullptr);
+        *b = scale * r;
+        return true;
+      });
+  // Reduced (ξ_i, c_i) → full (ξ_i, c_i, ξ_j).
+  std::vector<int> cols(6 + C);
+  for (int k = 0; k < 6 + C; ++k) cols[k] = k;
+  const SE3d T_ij = values.pose(keys()[0]).inverse() * values.pose(keys()[2]);
+  const Eigen::MatrixXd M = relative_pose_expansion(T_ij, 12 + C, cols, 0, 6 + C);
+  lf.H.noalias() = M * sys.H * M.transpose();
+  lf.g.noalias() = M * sys.g;
+  lf.error = sys.error;
+  return lf;
+}
+
+double PhotometricFactor::error(const Values& values) const {
+  const PhotometricSetup<double> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
+  const int count = s.li.width() * s.li.height();
+  const HuberKernel huber{options_.huber_delta};
+  const double inv_var = 1.0 / (options_.sigma * options_.sigma);
+  double error = 0;
+  const int threads = std::max(1, options_.threads_for(count));
+#pragma omp parallel for num_threads(threads) if (threads > 1) reduction(+ : error) schedule(static)
+  for (int idx = 0; idx < count; ++idx) {
+    DepthWarp<double>::Point pt;
+    double r;
+    if (!s.residual(idx, &pt, &r, nullptr, nullptr)) continue;
+    error += (weights_.empty() ? 1.0 : double(weights_[idx])) * inv_var * huber.loss(r);
+  }
+  return error;
+}
+
+Eigen::VectorXd PhotometricFactor::whitened_residuals(const Values& values) const {
+  const PhotometricSetup<double> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
+  const int count = s.li.width() * s.li.height();
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(count);
+  for (int idx = 0; idx < count; ++idx) {
+    DepthWarp<double>::Point pt;
+    double r;
+    if (!s.residual(idx, &pt, &r, nullptr, nullptr)) continue;
+    out[idx] = std::sqrt(weights_.empty() ? 1.0 : double(weights_[idx])) * r / options_.sigma;
+  }
+  return out;
+}
+
+int PhotometricFactor::valid_pixels(const Values& values) const {
+  const PhotometricSetup<double> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
+  const int count = s.li.width() * s.li.height();
+  int n = 0;
+  for (int idx = 0; idx < count; ++idx) {
+    DepthWarp<double>::Point pt;
+    double r;
+    n += s.residual(idx, &pt, &r, nullptr, nullptr);
+  }
+  return n;
+}
+
+}  // namespace df

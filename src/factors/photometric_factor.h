@@ -1,0 +1,50 @@
+#pragma once
+// The dense photometric factor (paper section III-A, DESIGN.md section 5) on keys (T_i, c_i, T_j):
+// over every pixel x of keyframe i at one pyramid level,
+//   r(x) = I_i(x) − I_j(ω_ji(x)),   ω_ji(x) = π_j(T_ji · π_i⁻¹(x, d_i(x))),   T_ji = T_jw · T_wi,
+// with d_i decoded from c_i (factors/keyframe.h), I_j sampled bilinearly, and the error
+//   e = Σₓ wₓ · ρ_Huber(r(x)) / σ²    [intensity², σ and the Huber threshold from PhotometricOptions],
+// wₓ the optional fixed uncertainty weight (b̄/bₓ)^n (docs/factors.md). Pixels whose proximity is
+// invalid, whose point is behind camera j, or whose warp leaves j's interpolation domain are skipped.
+// linearize() accumulates H = Σ w ρ'(r)/r · aaᵀ/σ² and g = Σ w ρ'(r) a/σ² (a = ∂r/∂δ) directly, on
+// PhotometricOptions::threads threads; nothing per pixel is kept (docs/factors.md). The code variable
+// must have the keyframe's code size (std::invalid_argument otherwise).
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "factors/factor_options.h"
+#include "factors/keyframe.h"
+#include "graph/factor.h"
+
+namespace df {
+
+class PhotometricFactor : public Factor {
+ public:
+  /// `i` must have depth at `level`; `j` needs images only (a one-way frame may be j). Both must
+  /// have `level`, and the same code size is read from `i`.
+  PhotometricFactor(Key pose_i, Key code_i, Key pose_j, std::shared_ptr<const Keyframe> i,
+                    std::shared_ptr<const Keyframe> j, int level, const PhotometricOptions& options = {});
+
+  LinearFactor linearize(const Values& values) const override;
+  double error(const Values& values) const override;
+
+  /// The whitened residuals √wₓ·r(x)/σ of every pixel of i's level (row-major, 0 where skipped), in
+  /// double precision; without the robust kernel (for derivative tests: H = JᵀJ of these where
+  /// every residual is inside the Huber threshold).
+  Eigen::VectorXd whitened_residuals(const Values& values) const;
+  /// Pixels that contribute at `values`.
+  int valid_pixels(const Values& values) const;
+
+  int level() const { return level_; }
+  int code_size() const { return i_->code_size(); }
+  const PhotometricOptions& options() const { return options_; }
+
+ private:
+  std::shared_ptr<const Keyframe> i_, j_;
+  int level_;
+  PhotometricOptions options_;
+  std::vector<float> weights_;  ///< per-pixel uncertainty weight; empty: all 1
+};
+
+}  // namespace df

@@ -1,0 +1,146 @@
+// Photometric factor: analytic gradient and Hessian against central differences on the manifold,
+// for every key, in the Huber's quadratic and robust regions; threads and uncertainty weights.
+#include <gtest/gtest.h>
+
+#include "factor_test_util.h"
+#include "factors/photometric_factor.h"
+
+namespace df {
+namespace {
+
+constexpr int kCode = 8;
+constexpr double kAvgDepth = 2.0;
+
+struct PhotometricSetup {
+  std::shared_ptr<Keyframe> i, j;
+  Values values;
+  std::vector<Key> keys{Key::keyframe_pose(0), Key::keyframe_code(0), Key::keyframe_pose(1)};
+};
+
+PhotometricSetup make_setup(unsigned seed) {
+  std::mt19937 rng(seed);
+  PhotometricSetup s;
+  s.i = test::random_keyframe(rng, 48, 36, 2, kCode, kAvgDepth);
+  s.j = test::random_keyframe(rng, 48, 36, 2, kCode, kAvgDepth);
+  const SE3d T_wi = test::random_pose(rng, 1.0, 0.5);
+  s.values.insert(s.keys[0], T_wi);
+  s.values.insert(s.keys[1], test::random_code(rng, kCode, 1.0));
+  s.values.insert(s.keys[2], T_wi * test::random_pose(rng, 0.05, 0.03));
+  return s;
+}
+
+PhotometricOptions exact_options(double huber) {
+  PhotometricOptions o;
+  o.exact_image_gradient = true;  // the derivative of the interpolant error() samples
+  o.huber_delta = huber;
+  return o;
+}
+
+TEST(PhotometricFactor, GradientMatchesNumericalInQuadraticRegion) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const PhotometricSetup s = make_setup(seed);
+    const PhotometricFactor f(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, exact_options(10.0));
+    EXPECT_GT(f.valid_pixels(s.values), 1000);
+    const auto check = numerical::check_gradient(f, s.values, 1e-7);
+    EXPECT_TRUE(check.ok(1e-3)) << check.report;
+  }
+}
+
+TEST(PhotometricFactor, GradientMatchesNumericalInRobustRegion) {
+  for (unsigned seed : {4u, 5u}) {
+    const PhotometricSetup s = make_setup(seed);
+    const PhotometricFactor f(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, exact_options(0.02));
+    const auto check = numerical::check_gradient(f, s.values, 1e-7);
+    EXPECT_TRUE(check.ok(1e-3)) << check.report;
+  }
+}
+
+TEST(PhotometricFactor, GradientAtCoarserLevel) {
+  const PhotometricSetup s = make_setup(6);
+  const PhotometricFactor f(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 1, exact_options(0.05));
+  const auto check = numerical::check_gradient(f, s.values, 1e-7);
+  EXPECT_TRUE(check.ok(1e-3)) << check.report;
+}
+
+TEST(PhotometricFactor, HessianIsJtJOfTheResiduals) {
+  const PhotometricSetup s = make_setup(7);
+  const PhotometricFactor f(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, exact_options(10.0));
+  const LinearFactor lf = f.linearize(s.values);
+  ASSERT_EQ(lf.dim(), 12 + kCode);
+  EXPECT_LT(test::hessian_mismatch(
+                lf.H, [&](const Values& v) { return f.whitened_residuals(v); }, s.values, s.keys),
+            1e-3);
+  EXPECT_NEAR(lf.error, 0.5 * f.whitened_residuals(s.values).squaredNorm(), 1e-4 * lf.error);
+}
+
+TEST(PhotometricFactor, SampledImageGradientIsCloseToTheExactOne) {
+  // Central-difference gradients of a smooth image differ from the interpolant's slope by O(h²I'''); compared on H
+  // (g is a sum of cancelling terms, so its relative change says little).
+  const PhotometricSetup s = make_setup(8);
+  PhotometricOptions o;
+  o.huber_delta = 10;
+  const PhotometricFactor sampled(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, o);
+  const PhotometricFactor exact(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, exact_options(10.0));
+  const Eigen::MatrixXd H0 = sampled.linearize(s.values).H, H1 = exact.linearize(s.values).H;
+  EXPECT_LT((H0 - H1).norm(), 0.1 * H1.norm());
+}
+
+TEST(PhotometricFactor, ThreadCountAndBlockSizeDoNotChangeTheResult) {
+  const PhotometricSetup s = make_setup(9);
+  PhotometricOptions o = exact_options(0.05);
+  o.threads = 1;
+  o.min_pixels_per_thread = 1;  // really two threads on this small image
+  o.block_size = 7;
+  const LinearFactor a = PhotometricFactor(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, o).linearize(s.values);
+  o.threads = 2;
+  o.block_size = 128;
+  const PhotometricFactor f2(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, o);
+  const LinearFactor b = f2.linearize(s.values);
+  EXPECT_LT((a.H - b.H).cwiseAbs().maxCoeff(), 1e-5 * a.H.cwiseAbs().maxCoeff());
+  EXPECT_LT((a.g - b.g).cwiseAbs().maxCoeff(), 1e-5 * a.g.cwiseAbs().maxCoeff());
+  EXPECT_NEAR(a.error, b.error, 1e-9 * a.error);
+  EXPECT_NEAR(b.error, f2.error(s.values), 1e-5 * b.error);
+  EXPECT_TRUE(b.H.isApprox(b.H.transpose()));
+}
+
+TEST(PhotometricFactor, UncertaintyWeightsKeepTheGradientExact) {
+  const PhotometricSetup s = make_setup(10);
+  PhotometricOptions o = exact_options(0.05);
+  o.uncertainty_power = 2;
+  const PhotometricFactor weighted(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, o);
+  const auto check = numerical::check_gradient(weighted, s.values, 1e-7);
+  EXPECT_TRUE(check.ok(1e-3)) << check.report;
+  const PhotometricFactor plain(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, exact_options(0.05));
+  EXPECT_NE(weighted.error(s.values), plain.error(s.values));
+}
+
+TEST(PhotometricFactor, PixelsWarpedOutsideJAreSkipped) {
+  PhotometricSetup s = make_setup(11);
+  // j looking the other way: nothing lands in front of it.
+  s.values.pose(s.keys[2]) =
+      s.values.pose(s.keys[0]) * SE3d::exp((Eigen::Matrix<double, 6, 1>() << 0, 0, 0, 0, M_PI, 0).finished());
+  const PhotometricFactor f(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, exact_options(0.1));
+  EXPECT_EQ(f.valid_pixels(s.values), 0);
+  const LinearFactor lf = f.linearize(s.values);
+  EXPECT_EQ(lf.error, 0);
+  EXPECT_EQ(lf.H.norm(), 0);
+}
+
+TEST(PhotometricFactor, RejectsMissingLevelOrDepth) {
+  const PhotometricSetup s = make_setup(12);
+  EXPECT_THROW(PhotometricFactor(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 5), std::invalid_argument);
+  const auto frame =
+      std::make_shared<Keyframe>(make_keyframe(s.j->level(0).image, s.j->level(0).camera, {}, 2.0, kCode, 2));
+  EXPECT_THROW(PhotometricFactor(s.keys[0], s.keys[1], s.keys[2], frame, s.j, 0), std::invalid_argument);
+  // A frame without depth may be j.
+  EXPECT_NO_THROW(PhotometricFactor(s.keys[0], s.keys[1], s.keys[2], s.i, frame, 0));
+  // A code variable of the wrong size is refused, not read out of bounds.
+  Values wrong = s.values;
+  wrong.vector(s.keys[1]) = Eigen::VectorXd::Zero(kCode + 1);
+  const PhotometricFactor f(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0);
+  EXPECT_THROW(f.linearize(wrong), std::invalid_argument);
+  EXPECT_THROW(f.error(wrong), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace df
