@@ -1,11 +1,14 @@
 // `dfslam demo`: the main job on an embedded default, with nothing to download or provide.
 //
-// Until the SLAM system lands this demonstrates what exists end to end: it generates a
-// handheld-like ground-truth trajectory and a drifting, wrongly scaled monocular "visual odometry"
-// estimate of it (relative motions with noise, as a real front end produces them), writes both as
-// TUM files, and evaluates the estimate with the eval module as a user would (ATE with SE3 and
-// Sim3 alignment, RPE, plot). It becomes the SLAM demo on a generated sequence later; the command
-// name stays.
+// Until the SLAM system lands this demonstrates what exists end to end:
+// 1. the evaluation tools: a handheld-like ground-truth trajectory and a drifting, wrongly scaled
+//    monocular "visual odometry" estimate of it (relative motions with noise, as a real front end
+//    produces them), written as TUM files and evaluated as a user would (ATE with SE3 and Sim3
+//    alignment, RPE, plot);
+// 2. the learned depth prior and the factors: a short synthetic sequence is generated, the shipped
+//    network predicts codes for a few keyframes, and their poses (perturbed) and codes are optimised
+//    jointly with each factor set, as `dfslam sfm` does (the paper's Table I).
+// It becomes the SLAM demo on a generated sequence later; the command name stays.
 #include <spdlog/spdlog.h>
 
 #include <cmath>
@@ -21,6 +24,7 @@
 #include "eval/trajectory_plot.h"
 #include "io/atomic_file.h"
 #include "io/trajectory_file.h"
+#include "synth/generator.h"
 
 namespace df::app {
 namespace {
@@ -38,6 +42,10 @@ struct DemoSettings {
   double noise_t = 0.0015;     ///< [m] per-frame translation noise of the estimate
   double noise_r = 0.0015;     ///< [rad] per-frame rotation noise
   double time_offset = 0.004;  ///< [s] estimate timestamps lag the ground truth (paired by association)
+  int sequence_frames = 30;    ///< the generated sequence of the depth / factor part
+  int sequence_seed = 4242;    ///< its scene (not one of the training scenes' seeds)
+  int sfm_keyframes = 3;
+  int sfm_stride = 8;          ///< frames between keyframes
 };
 
 /// A camera walking round a room while looking at its centre, with hand shake.
@@ -147,7 +155,22 @@ void register_demo_command(CLI::App& root, Context& ctx) {
               << "  RPE over 30 frames:  " << rpe.translational.rmse << " m, " << rpe.rotational.rmse << " deg RMSE ("
               << rpe.translational.count << " pairs)\n"
               << "Wrote " << (dir / "groundtruth.txt").string() << ", " << (dir / "estimate.txt").string() << ", "
-              << (dir / "ate_sim3.png").string() << ", " << (dir / "results.json").string() << "\n";
+              << (dir / "ate_sim3.png").string() << ", " << (dir / "results.json").string() << "\n\n";
+
+    synth::SequenceSpec spec;
+    spec.scene = "office";
+    spec.motion = "desk";
+    spec.frames = s.sequence_frames;
+    spec.seed = s.sequence_seed;
+    spec.size = std::to_string(ctx.config.camera.width) + "x" + std::to_string(ctx.config.camera.height);
+    const std::string seq = (dir / "sequence").string();
+    std::cout << "Generating a " << spec.frames << "-frame synthetic sequence (" << spec.scene << ") into " << seq
+              << " ...\n";
+    synth::generate_sequence(spec, ctx.config.synth, seq, true);
+    std::cout << "Multi-view optimisation of poses and network codes on " << s.sfm_keyframes
+              << " keyframes (dfslam sfm):\n";
+    run_sfm_table(ctx, seq, s.sfm_keyframes, s.sfm_stride, (dir / "sfm.json").string(), stdout);
+    std::cout << "Wrote " << (dir / "sfm.json").string() << "\n";
   });
 }
 

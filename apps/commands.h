@@ -3,6 +3,8 @@
 // reads the shared context (the loaded configuration) and throws df::InputError / df::UsageError,
 // which main() turns into one message and exit code 1 / 2.
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
 
 #include "apps/config.h"
 
@@ -18,5 +20,11 @@ void register_eval_command(CLI::App& root, Context& ctx);    // cmd_eval.cpp
 void register_demo_command(CLI::App& root, Context& ctx);    // cmd_demo.cpp
 void register_track_command(CLI::App& root, Context& ctx);   // cmd_track.cpp
 void register_synth_command(CLI::App& root, Context& ctx);   // cmd_synth.cpp
+void register_net_commands(CLI::App& root, Context& ctx);    // cmd_net.cpp: train, net predict, net eval
+void register_sfm_command(CLI::App& root, Context& ctx);     // cmd_sfm.cpp
+/// The `dfslam sfm` table for `dataset` (default model and options of ctx) into `out`, and as JSON
+/// into `json` (replaced) when not empty; for the demo.
+void run_sfm_table(Context& ctx, const std::string& dataset, int keyframes, int stride, const std::string& json,
+                   std::FILE* out);
 
 }  // namespace df::app

@@ -5,10 +5,15 @@
 #include "core/pyramid.h"
 #include "core/rectifier.h"
 #include "eval/eval_options.h"
+#include "factors/factor_options.h"
+#include "features/feature_options.h"
 #include "graph/graph_options.h"
 #include "io/io_options.h"
 #include "synth/synth_options.h"
 #include "track/odometry.h"
+#include "net/depth_net.h"
+#include "net/trainer.h"
+#include "slam/sfm_experiment.h"
 
 namespace df::app {
 
@@ -20,6 +25,11 @@ struct Config {
   GraphOptions graph;
   OdometryOptions track;
   synth::SynthOptions synth;
+  net::NetOptions net;
+  net::TrainOptions train;
+  FeatureOptions features;
+  FactorOptions factors;
+  SfmOptions sfm;
 
   void visit(OptionsVisitor& v) {
     v.section("camera", camera, "the network camera that input frames are rectified onto");
@@ -29,6 +39,11 @@ struct Config {
     v.section("graph", graph, "factor-graph back end");
     v.section("synth", synth, "synthetic RGB-D sequence generator (dfslam synth)");
     v.section("track", track, "dense SE3 tracking and frame-to-keyframe odometry (dfslam track)");
+    v.section("net", net, "the depth-code network at inference");
+    v.section("train", train, "training of the depth-code network (dfslam train)");
+    v.section("features", features, "BRISK keypoints, matching and essential-matrix RANSAC");
+    v.section("factors", factors, "the keyframe map's factors: photometric, geometric, reprojection, priors");
+    v.section("sfm", sfm, "the multi-view code optimisation experiment (dfslam sfm)");
   }
 };
 

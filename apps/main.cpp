@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   app::register_demo_command(app, ctx);
   app::register_track_command(app, ctx);
   app::register_synth_command(app, ctx);
+  app::register_net_commands(app, ctx);
+  app::register_sfm_command(app, ctx);
 
   try {
     app.parse(argc, argv);
