@@ -11,7 +11,7 @@
 
 #include "core/pinhole_camera.h"
 #include "core/se3.h"
-#include "factors/proximity.h"
+#include "core/proximity.h"
 
 namespace df {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/pyramid.h"
-#include "factors/proximity.h"
+#include "core/proximity.h"
 
 namespace df {
 namespace {

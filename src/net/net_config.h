@@ -8,6 +8,7 @@
 
 #include "core/options.h"
 #include "core/pinhole_camera.h"
+#include "core/proximity.h"
 
 namespace df::net {
 
@@ -28,9 +29,9 @@ struct NetConfig {
 
   /// The camera of level `level` (level 0 = width × height).
   PinholeCamera camera(int level = 0) const;
-  double to_proximity(double depth_m) const { return avg_depth / (avg_depth + depth_m); }
+  double to_proximity(double depth_m) const { return depth_to_proximity(depth_m, avg_depth); }
   /// Depth [m] of a proximity; 0 (invalid) outside (0, 1).
-  double to_depth(double p) const { return (p > 0 && p < 1) ? avg_depth * (1 - p) / p : 0.0; }
+  double to_depth(double p) const { return valid_proximity(p) ? proximity_to_depth(p, avg_depth) : 0.0; }
 
   /// Throws InputError naming `what` (usually the file) when a size is impossible.
   void validate(const std::string& what) const;

@@ -138,15 +138,20 @@ TrainStats train_on_frames(std::vector<TrainingFrame> train_frames, std::vector<
   // same batches as an uninterrupted one.
   const std::size_t n = train_frames.size();
   const std::size_t bs = static_cast<std::size_t>(std::max(1, o.batch_size));
+  // The permutation is drawn once per epoch (not once per sample) and reused until the epoch ends.
+  std::size_t perm_epoch = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> perm(n);
   auto batch_indices = [&](int step) {
     std::vector<std::size_t> idx;
     for (std::size_t k = 0; k < bs; ++k) {
       const std::size_t pos = static_cast<std::size_t>(step) * bs + k;
       const std::size_t epoch = pos / n;
-      std::vector<std::size_t> perm(n);
-      std::iota(perm.begin(), perm.end(), 0);
-      std::mt19937_64 r(static_cast<std::uint64_t>(o.seed) * 1000003ULL + epoch);
-      std::shuffle(perm.begin(), perm.end(), r);
+      if (epoch != perm_epoch) {
+        std::iota(perm.begin(), perm.end(), 0);
+        std::mt19937_64 r(static_cast<std::uint64_t>(o.seed) * 1000003ULL + epoch);
+        std::shuffle(perm.begin(), perm.end(), r);
+        perm_epoch = epoch;
+      }
       idx.push_back(perm[pos % n]);
     }
     return idx;

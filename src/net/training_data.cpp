@@ -8,6 +8,7 @@
 #include "core/image_ops.h"
 #include "core/rectifier.h"
 #include "io/open_sequence.h"
+#include "net/code_fit.h"
 
 namespace df::net {
 namespace fs = std::filesystem;
@@ -55,12 +56,7 @@ std::vector<TrainingFrame> load_training_frames(const std::vector<std::string>& 
       Frame f = seq->load(i);
       TrainingFrame t;
       t.gray = rect.rectify(to_gray_float(f.colour));
-      const ImageF depth = rect_depth.rectify_depth(*f.depth);
-      t.proximity = ImageF(depth.width(), depth.height(), 0.f);
-      for (std::size_t k = 0; k < depth.size(); ++k) {
-        const float d = depth.data()[k];
-        if (d > 0 && std::isfinite(d)) t.proximity.data()[k] = static_cast<float>(config.to_proximity(d));
-      }
+      t.proximity = depth_to_proximity(config, rect_depth.rectify_depth(*f.depth));
       t.scene = scene;
       frames.push_back(std::move(t));
       ++taken;

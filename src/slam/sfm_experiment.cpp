@@ -160,7 +160,6 @@ SfmRun run_sfm(const std::vector<SfmKeyframe>& kfs, unsigned factors, const SfmO
     std::vector<FactorId> previous;
     for (int level = coarsest; level >= 0; --level) {
       FactorList add = level == coarsest ? fixed : FactorList{};
-      std::vector<FactorId> level_ids_start;
       for (auto [i, j] : pairs)
         add.push_back(std::make_shared<PhotometricFactor>(Key::keyframe_pose(i), Key::keyframe_code(i),
                                                           Key::keyframe_pose(j), kfs[i].keyframe, kfs[j].keyframe,

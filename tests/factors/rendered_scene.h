@@ -9,7 +9,7 @@
 
 #include "factor_test_util.h"
 #include "factors/keyframe.h"
-#include "factors/proximity.h"
+#include "core/proximity.h"
 #include "synth/camera_path.h"
 #include "synth/scene_family.h"
 #include "synth/scene_renderer.h"

@@ -5,7 +5,7 @@
 
 #include "factor_test_util.h"
 #include "factors/keyframe.h"
-#include "factors/proximity.h"
+#include "core/proximity.h"
 
 namespace df {
 namespace {
