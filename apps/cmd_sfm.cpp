@@ -116,17 +116,6 @@ void sfm_command(Context& ctx, const SfmArgs& a, std::FILE* out) {
 
 }  // namespace
 
-void run_sfm_table(Context& ctx, const std::string& dataset, int keyframes, int stride, const std::string& json,
-                   std::FILE* out) {
-  SfmArgs a;
-  a.dataset = dataset;
-  a.keyframes = keyframes;
-  a.stride = stride;
-  a.json = json;
-  a.force = true;
-  sfm_command(ctx, a, out);
-}
-
 void register_sfm_command(CLI::App& root, Context& ctx) {
   auto* cmd = root.add_subcommand("sfm", "Multi-view optimisation of poses and codes on a few keyframes (paper Table I)");
   auto a = std::make_shared<SfmArgs>();

@@ -14,6 +14,7 @@
 #include "net/depth_net.h"
 #include "net/trainer.h"
 #include "slam/sfm_experiment.h"
+#include "slam/slam_options.h"
 
 namespace df::app {
 
@@ -30,6 +31,7 @@ struct Config {
   FeatureOptions features;
   FactorOptions factors;
   SfmOptions sfm;
+  SlamOptions slam;
 
   void visit(OptionsVisitor& v) {
     v.section("camera", camera, "the network camera that input frames are rectified onto");
@@ -44,6 +46,7 @@ struct Config {
     v.section("features", features, "BRISK keypoints, matching and essential-matrix RANSAC");
     v.section("factors", factors, "the keyframe map's factors: photometric, geometric, reprojection, priors");
     v.section("sfm", sfm, "the multi-view code optimisation experiment (dfslam sfm)");
+    v.section("slam", slam, "the SLAM system (dfslam run); tracking options come from track.tracker");
   }
 };
 

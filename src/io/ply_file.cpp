@@ -243,13 +243,17 @@ std::string encode_ply(const PointCloud& cloud) {
     throw std::invalid_argument("PointCloud: colours must be empty or one per point");
   if (cloud.has_normals() && cloud.normals.size() != n)
     throw std::invalid_argument("PointCloud: normals must be empty or one per point");
+  if (cloud.has_confidence() && cloud.confidence.size() != n)
+    throw std::invalid_argument("PointCloud: confidence must be empty or one per point");
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by dfslam; positions in metres\n";
   out += "element vertex " + std::to_string(n) + "\n";
   out += "property float x\nproperty float y\nproperty float z\n";
   if (cloud.has_normals()) out += "property float nx\nproperty float ny\nproperty float nz\n";
   if (cloud.has_colours()) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  if (cloud.has_confidence()) out += "property float quality\n";
   out += "end_header\n";
-  const std::size_t row = 12 + (cloud.has_normals() ? 12 : 0) + (cloud.has_colours() ? 3 : 0);
+  const std::size_t row =
+      12 + (cloud.has_normals() ? 12 : 0) + (cloud.has_colours() ? 3 : 0) + (cloud.has_confidence() ? 4 : 0);
   out.reserve(out.size() + n * row);
   for (std::size_t i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) put_float(out, cloud.positions[i][k]);
@@ -260,6 +264,7 @@ std::string encode_ply(const PointCloud& cloud) {
       out.push_back(static_cast<char>(cloud.colours[i].g));
       out.push_back(static_cast<char>(cloud.colours[i].b));
     }
+    if (cloud.has_confidence()) put_float(out, cloud.confidence[i]);
   }
   return out;
 }
@@ -276,7 +281,7 @@ PointCloud decode_ply(std::string_view bytes, const std::string& file) {
   for (const Element& e : h.elements) {
     const bool is_vertex = e.name == "vertex";
     if (is_vertex && seen_vertex) throw InputError(file, "more than one vertex element");
-    int xyz[3] = {-1, -1, -1}, nxyz[3] = {-1, -1, -1}, rgb[3] = {-1, -1, -1};
+    int xyz[3] = {-1, -1, -1}, nxyz[3] = {-1, -1, -1}, rgb[3] = {-1, -1, -1}, quality = -1;
     if (is_vertex) {
       seen_vertex = true;
       static const char* const kPos[] = {"x", "y", "z"};
@@ -284,6 +289,7 @@ PointCloud decode_ply(std::string_view bytes, const std::string& file) {
       static const char* const kColour[] = {"red", "green", "blue"};
       for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
         const Property& p = e.properties[i];
+        if (!p.is_list && p.name == "quality") quality = i;
         for (int k = 0; k < 3; ++k) {
           if (p.is_list) continue;
           if (p.name == kPos[k]) xyz[k] = i;
@@ -327,6 +333,10 @@ PointCloud decode_ply(std::string_view bytes, const std::string& file) {
       if (colours)
         cloud.colours.push_back({static_cast<std::uint8_t>(values[rgb[0]]), static_cast<std::uint8_t>(values[rgb[1]]),
                                  static_cast<std::uint8_t>(values[rgb[2]])});
+      if (quality >= 0) {
+        if (!fits(Type::kFloat32, values[quality])) throw InputError(file, 0, "quality", "a value is beyond float range");
+        cloud.confidence.push_back(static_cast<float>(values[quality]));
+      }
     }
   }
   if (!seen_vertex) throw InputError(file, 0, "vertex", "the file has no vertex element");

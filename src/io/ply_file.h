@@ -1,7 +1,7 @@
 #pragma once
 // PLY point clouds (Turk's polygon file format), as MeshLab, CloudCompare and Open3D read them.
 // The writer produces binary little-endian files with vertex properties
-//   float x y z, [float nx ny nz], [uchar red green blue]
+//   float x y z, [float nx ny nz], [uchar red green blue], [float quality (the confidence)]
 // The reader accepts ascii, binary_little_endian and binary_big_endian files, reads the vertex
 // element's x y z (any numeric type), nx ny nz and red green blue (uchar) when present, and skips
 // other properties and elements (faces, ...).

@@ -60,6 +60,19 @@ TEST(PlyFile, RoundTripsWithAndWithoutColoursAndNormals) {
     }
 }
 
+TEST(PlyFile, ConfidenceRoundTripsAsVertexQuality) {
+  PointCloud c = sample_cloud(true, true);
+  for (std::size_t i = 0; i < c.size(); ++i) c.confidence.push_back(0.1f * float(i));
+  const std::string bytes = encode_ply(c);
+  EXPECT_NE(bytes.find("property float quality\n"), std::string::npos);
+  const PointCloud back = decode_ply(bytes, "c.ply");
+  expect_equal(c, back);
+  ASSERT_EQ(back.confidence.size(), c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) EXPECT_EQ(back.confidence[i], c.confidence[i]);
+  c.confidence.pop_back();
+  EXPECT_THROW(encode_ply(c), std::invalid_argument);
+}
+
 TEST(PlyFile, ReadsAsciiAndBigEndianAndSkipsFaces) {
   const std::string ascii =
       "ply\nformat ascii 1.0\ncomment hi\nelement vertex 2\nproperty double x\nproperty double y\n"

@@ -1,2 +1,2 @@
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-dfslam_test(slam SOURCES ${test_sources} DEPS df::slam df::synth df::core)
+dfslam_test(slam SOURCES ${test_sources} DEPS df::slam df::synth df::io df::core)

@@ -1,0 +1,40 @@
+// `dfslam run SOURCE --out DIR`: the SLAM system on any source io opens (TUM, ICL-NUIM, EuRoC,
+// ScanNet, image folder + calibration, video, camera), monocular: the dataset's depth is read only
+// by --eval. Writes the outputs of slam/run_outputs.h into DIR, staged in a sibling folder and
+// renamed into place at the end, so DIR is either complete or absent; SIGINT / SIGTERM end the run
+// early and the outputs of the frames so far are written.
+#include <cstdio>
+#include <memory>
+
+#include "apps/commands.h"
+#include "apps/run_job.h"
+
+namespace df::app {
+namespace {
+
+void run_command(Context& ctx, const RunArgs& a) {
+  const RunResult r = run_slam(ctx, a);
+  print_run_result(r, stdout);
+}
+
+}  // namespace
+
+void register_run_command(CLI::App& root, Context& ctx) {
+  auto* cmd = root.add_subcommand("run", "The SLAM system on a dataset, video or camera (monocular)");
+  auto a = std::make_shared<RunArgs>();
+  cmd->add_option("SOURCE", a->source, "dataset folder, image folder, video file or camera:N")->required();
+  cmd->add_option("--out", a->out, "output folder (must not exist unless --force)")->required();
+  cmd->add_option("--kind", a->kind, "source kind: tum, icl, euroc, scannet, images, video, camera (default: detected)");
+  cmd->add_option("--calib", a->calib, "calibration YAML (images, video, camera; replaces a dataset's own)");
+  cmd->add_option("--model", a->model, "network model folder (default net.model, the shipped weights)");
+  cmd->add_option("--factors", a->factors, "factors between keyframes: pho, pho+rep, pho+geo, all (default slam.mapping.factors)");
+  cmd->add_flag("--realtime", a->realtime, "frames at their timestamps, mapping on its own thread, late frames dropped");
+  cmd->add_flag("--eval", a->eval, "evaluate against the dataset's ground truth (ATE Sim3, RPE, keyframe depth)");
+  cmd->add_option("--first", a->first, "first frame index")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-frames", a->max_frames, "stop after this many frames (0: all)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--force", a->force, "replace an existing output folder");
+  cmd->add_flag("--quiet", a->quiet, "no progress line");
+  cmd->callback([&ctx, a] { run_command(ctx, *a); });
+}
+
+}  // namespace df::app

@@ -1,0 +1,29 @@
+#pragma once
+// The `dfslam run` job, shared by the run command and the demo: open the source, load the
+// network, run the system, evaluate, write the outputs atomically, print the summary.
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "apps/commands.h"
+
+namespace df::app {
+
+struct RunArgs {
+  std::string source, out, kind, calib, model, factors;
+  bool realtime = false, eval = false, force = false, quiet = false;
+  int first = 0, max_frames = 0;
+};
+
+struct RunResult {
+  std::string out;        ///< the output folder written
+  nlohmann::json summary; ///< summary.json
+};
+
+/// Runs the system; throws UsageError / InputError with a clear message on bad input, before any
+/// work where it can be known then (existing output folder, missing parent folder, bad source).
+RunResult run_slam(Context& ctx, const RunArgs& args);
+/// The end-of-run report (counts, timings, evaluation) as lines of text.
+void print_run_result(const RunResult& result, std::FILE* out);
+
+}  // namespace df::app

@@ -1,0 +1,150 @@
+#include "slam/graph_builder.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/error.h"
+#include "factors/geometric_factor.h"
+#include "factors/photometric_factor.h"
+#include "factors/priors.h"
+#include "factors/reprojection_factor.h"
+#include "features/pair_matching.h"
+#include "slam/sfm_experiment.h"
+
+namespace df {
+
+unsigned parse_factor_set(const std::string& text) {
+  const unsigned set = parse_sfm_factor_set(text);
+  if (!(set & kSfmPhotometric))
+    throw UsageError("factor set '" + text + "': the system needs the photometric factor (pho, pho+rep, pho+geo, all)");
+  return set;
+}
+
+GraphBuilder::GraphBuilder(const MappingOptions& mapping, const FactorOptions& factors, const FeatureOptions& features,
+                           unsigned factor_set, int network_levels)
+    : mapping_(mapping),
+      factors_(factors),
+      features_(features),
+      factor_set_(factor_set),
+      network_levels_(network_levels) {
+  if (mapping_.coarsest_level < 0 || mapping_.coarsest_level >= network_levels)
+    throw UsageError("slam.mapping.coarsest_level " + std::to_string(mapping_.coarsest_level) +
+                     " must be in [0, " + std::to_string(network_levels - 1) + "] (the network's levels)");
+  if (mapping_.one_way_level < 0 || mapping_.one_way_level >= network_levels)
+    throw UsageError("slam.mapping.one_way_level " + std::to_string(mapping_.one_way_level) + " must be in [0, " +
+                     std::to_string(network_levels - 1) + "] (the network's levels)");
+}
+
+void GraphBuilder::add_keyframe(const MapKeyframe& kf, const SE3d& T_wk, Change& change) {
+  change.values.insert(kf.pose_key(), T_wk);
+  change.values.insert(kf.code_key(), kf.predicted_code());
+  change.factors.push_back(mapping_.prior_on_prediction
+                               ? make_code_prior(kf.code_key(), kf.predicted_code(), factors_.code_prior)
+                               : make_code_prior(kf.code_key(), int(kf.predicted_code().size()), factors_.code_prior));
+  if (first_keyframe_) {
+    change.factors.push_back(make_pose_prior(kf.pose_key(), T_wk, factors_.pose_prior));
+    first_keyframe_ = false;
+  }
+}
+
+void GraphBuilder::add_photometric(Pair& p, Change& change) {
+  change.factors.push_back(std::make_shared<PhotometricFactor>(p.a->pose_key(), p.a->code_key(), p.b->pose_key(),
+                                                               p.a->network(), p.b->network(), p.level,
+                                                               factors_.photometric));
+  want(change, &p.pho_ab);
+  change.factors.push_back(std::make_shared<PhotometricFactor>(p.b->pose_key(), p.b->code_key(), p.a->pose_key(),
+                                                               p.b->network(), p.a->network(), p.level,
+                                                               factors_.photometric));
+  want(change, &p.pho_ba);
+}
+
+int GraphBuilder::connect(const std::shared_ptr<const MapKeyframe>& x, const std::shared_ptr<const MapKeyframe>& y,
+                          bool loop, Change& change) {
+  if (x->id() == y->id()) throw std::invalid_argument("GraphBuilder::connect: a keyframe with itself");
+  const auto key = ordered(x->id(), y->id());
+  if (pairs_.count(key)) return 0;
+  Pair& p = pairs_[key];
+  p.a = x->id() < y->id() ? x : y;
+  p.b = x->id() < y->id() ? y : x;
+  p.level = mapping_.coarsest_level;
+  p.loop = loop;
+  add_photometric(p, change);
+  int matches = 0;
+  if (factor_set_ & kSfmReprojection) {
+    const PairMatches pm = match_pair(p.a->features(), p.b->features(), p.a->network()->level(0).camera, features_);
+    if (!pm.pairs.empty()) {
+      std::vector<Correspondence> ab, ba;
+      for (const PixelPair& m : pm.pairs) {
+        ab.push_back({m.x_i.cast<double>(), m.x_j.cast<double>(), 1.0});
+        ba.push_back({m.x_j.cast<double>(), m.x_i.cast<double>(), 1.0});
+      }
+      matches = int(pm.pairs.size());
+      change.factors.push_back(std::make_shared<ReprojectionFactor>(p.a->pose_key(), p.a->code_key(), p.b->pose_key(),
+                                                                    p.a->network(), p.b->network()->level(0).camera,
+                                                                    ab, factors_.reprojection));
+      change.factors.push_back(std::make_shared<ReprojectionFactor>(p.b->pose_key(), p.b->code_key(), p.a->pose_key(),
+                                                                    p.b->network(), p.a->network()->level(0).camera,
+                                                                    ba, factors_.reprojection));
+      p.reprojection = true;
+    }
+  }
+  if (factor_set_ & kSfmGeometric) {
+    change.factors.push_back(std::make_shared<GeometricFactor>(p.a->pose_key(), p.a->code_key(), p.b->pose_key(),
+                                                               p.b->code_key(), p.a->network(), p.b->network(), 0,
+                                                               factors_.geometric));
+    change.factors.push_back(std::make_shared<GeometricFactor>(p.b->pose_key(), p.b->code_key(), p.a->pose_key(),
+                                                               p.a->code_key(), p.b->network(), p.a->network(), 0,
+                                                               factors_.geometric));
+    p.geometric = true;
+  }
+  return matches;
+}
+
+void GraphBuilder::add_one_way_frame(int frame_id, const std::shared_ptr<const Keyframe>& images, const SE3d& T_wc,
+                                     const std::shared_ptr<const MapKeyframe>& kf, Change& change) {
+  const Key pose = Key::frame_pose(std::uint32_t(frame_id));
+  change.values.insert(pose, T_wc);
+  change.factors.push_back(std::make_shared<PhotometricFactor>(kf->pose_key(), kf->code_key(), pose, kf->network(),
+                                                               images, mapping_.one_way_level, factors_.photometric));
+  one_way_[frame_id] = kf->id();
+}
+
+void GraphBuilder::forget_one_way_frame(int frame_id) { one_way_.erase(frame_id); }
+
+void GraphBuilder::advance_schedule(Change& change) {
+  for (auto& [key, p] : pairs_) {
+    if (p.level == 0) continue;
+    if (++p.steps < std::max(1, mapping_.steps_per_level)) continue;
+    if (p.pho_ab == 0 || p.pho_ba == 0) continue;  // not committed yet
+    change.remove.push_back(p.pho_ab);
+    change.remove.push_back(p.pho_ba);
+    p.pho_ab = p.pho_ba = 0;
+    --p.level;
+    p.steps = 0;
+    add_photometric(p, change);
+  }
+}
+
+void GraphBuilder::commit(Change& change, const UpdateStats& stats) {
+  if (stats.new_factor_ids.size() != change.factors.size())
+    throw std::logic_error("GraphBuilder::commit: the update added another number of factors than the change holds");
+  for (auto [index, target] : change.wanted) *target = stats.new_factor_ids[index];
+  change.wanted.clear();
+}
+
+int GraphBuilder::pairs_in_schedule() const {
+  return int(std::count_if(pairs_.begin(), pairs_.end(), [](const auto& kv) { return kv.second.level > 0; }));
+}
+
+std::vector<GraphEdge> GraphBuilder::edges() const {
+  std::vector<GraphEdge> out;
+  for (const auto& [key, p] : pairs_) {
+    out.push_back({key.first, key.second, EdgeKind::kPhotometric, p.loop});
+    if (p.reprojection) out.push_back({key.first, key.second, EdgeKind::kReprojection, p.loop});
+    if (p.geometric) out.push_back({key.first, key.second, EdgeKind::kGeometric, p.loop});
+  }
+  for (const auto& [frame, kf] : one_way_) out.push_back({kf, frame, EdgeKind::kOneWay, false});
+  return out;
+}
+
+}  // namespace df

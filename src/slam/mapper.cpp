@@ -1,0 +1,186 @@
+#include "slam/mapper.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/image_ops.h"
+
+namespace df {
+namespace {
+
+double rotation_deg(const SE3d& T) { return T.so3().log().norm() * 180.0 / M_PI; }
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+void add_timing(UpdateTiming& sum, const UpdateTiming& t) {
+  sum.structure += t.structure;
+  sum.linearize += t.linearize;
+  sum.assemble += t.assemble;
+  sum.factorize += t.factorize;
+  sum.solve += t.solve;
+  sum.evaluate += t.evaluate;
+}
+
+}  // namespace
+
+Mapper::Mapper(const SlamOptions& slam, const FactorOptions& factors, const FeatureOptions& features,
+               const GraphOptions& graph, const TrackerOptions& tracker, int network_levels)
+    : options_(slam),
+      tracker_options_(tracker),
+      loop_tracker_(tracker),
+      builder_(slam.mapping, factors, features, parse_factor_set(slam.mapping.factors), network_levels) {
+  GraphOptions g = graph;
+  g.max_iterations_per_update = 1;  // each call says how many it wants (update + optimize)
+  g.validate();
+  solver_ = std::make_unique<IncrementalSolver>(g);
+}
+
+void Mapper::apply(GraphBuilder::Change& change, int iterations) {
+  if (!change.empty() || iterations > 0) {
+    UpdateStats s = solver_->update(change.factors, change.values, change.remove);
+    builder_.commit(change, s);
+    add_timing(stats_.solver, s.timing);
+    int its = s.iterations;
+    bool converged = s.converged, failed = s.failed;
+    double after = s.error_after;
+    if (iterations > 1 && !s.converged && !s.failed) {
+      const UpdateStats more = solver_->optimize(iterations - 1);
+      add_timing(stats_.solver, more.timing);
+      its += more.iterations;
+      converged = more.converged;
+      failed = more.failed;
+      after = more.error_after;
+    }
+    // The map has settled when a whole step gains less than this share of the error.
+    const double before = s.error_before;
+    converged = converged || (before > 0 && (before - after) < options_.mapping.converged_relative_decrease * before);
+    stats_.iterations += its;
+    stats_.failed = stats_.failed || failed;
+    converged_ = converged;
+  }
+  ++stats_.steps;
+  const auto t0 = Clock::now();
+  publish_moved();
+  stats_.publish_ms += ms_since(t0);
+}
+
+void Mapper::local_loops(const std::shared_ptr<MapKeyframe>& kf, const SE3d& T_wk, GraphBuilder::Change& change) {
+  const MappingOptions& m = options_.mapping;
+  const int n = int(keyframes_.size());
+  const int first = std::max(0, n - m.active_window);
+  const double depth = std::max(1e-3, kf->snapshot()->median_depth);
+  for (int c = first; c < n; ++c) {
+    const auto& cand = keyframes_[c];
+    if (builder_.connected(cand->id(), kf->id())) continue;
+    const SE3d T_wc = solver_->pose(cand->pose_key());
+    const SE3d rel = T_wc.inverse() * T_wk;
+    if (rel.translation().norm() / depth > m.loop_max_translation_ratio || rotation_deg(rel) > m.loop_max_rotation_deg)
+      continue;
+    ++stats_.loop_attempts;
+    const auto t0 = Clock::now();
+    const auto snap = cand->snapshot();
+    const TrackResult r = loop_tracker_.track(*snap->problem, kf->frame().pyramid, T_wk);
+    stats_.loops_ms += ms_since(t0);
+    if (r.lost || r.inlier_ratio < m.loop_min_inlier_ratio) continue;
+    const auto t1 = Clock::now();
+    stats_.matches += builder_.connect(cand, kf, /*loop=*/true, change);
+    stats_.matching_ms += ms_since(t1);
+    ++stats_.loops_local;
+  }
+}
+
+void Mapper::add_keyframe(std::shared_ptr<MapKeyframe> kf, const SE3d& T_wk, int iterations) {
+  GraphBuilder::Change change;
+  builder_.add_keyframe(*kf, T_wk, change);
+  const int n = int(keyframes_.size());
+  const auto t0 = Clock::now();
+  for (int k = std::max(0, n - options_.mapping.connections); k < n; ++k)
+    stats_.matches += builder_.connect(keyframes_[k], kf, /*loop=*/false, change);
+  stats_.matching_ms += ms_since(t0);
+  local_loops(kf, T_wk, change);
+  keyframes_.push_back(kf);
+  apply(change, iterations);
+}
+
+void Mapper::add_one_way_frame(const std::shared_ptr<const SlamFrame>& frame, const SE3d& T_wc, int keyframe_id) {
+  const auto& kf = keyframes_.at(keyframe_id);
+  const Keyframe& net = *kf->network();
+  auto images = std::make_shared<const Keyframe>(
+      make_keyframe(frame->gray(), net.level(0).camera, {}, net.avg_depth(), net.code_size(), net.num_levels()));
+  GraphBuilder::Change change;
+  builder_.add_one_way_frame(frame->id, images, T_wc, kf, change);
+  const UpdateStats s = solver_->update(change.factors, change.values, change.remove);
+  builder_.commit(change, s);
+  one_way_.push_back({frame->id, 0});
+  ++stats_.one_way_frames;
+}
+
+void Mapper::step(int iterations) {
+  GraphBuilder::Change change;
+  builder_.advance_schedule(change);
+  // Marginalise one-way frames past their lifetime first: their information stays as a prior on
+  // the keyframe they looked at.
+  for (auto it = one_way_.begin(); it != one_way_.end();) {
+    if (++it->steps > options_.mapping.one_way_lifetime) {
+      const auto t0 = Clock::now();
+      solver_->marginalize({Key::frame_pose(std::uint32_t(it->frame_id))});
+      stats_.marginalise_ms += ms_since(t0);
+      builder_.forget_one_way_frame(it->frame_id);
+      ++stats_.marginalised;
+      it = one_way_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  apply(change, iterations);
+}
+
+void Mapper::finish(int iterations) {
+  while (builder_.pairs_in_schedule() > 0) step(options_.mapping.iterations_per_step);
+  for (const OneWay& o : one_way_) {
+    solver_->marginalize({Key::frame_pose(std::uint32_t(o.frame_id))});
+    builder_.forget_one_way_frame(o.frame_id);
+    ++stats_.marginalised;
+  }
+  one_way_.clear();
+  GraphBuilder::Change none;
+  apply(none, iterations);
+  publish_moved(/*all=*/true);
+}
+
+void Mapper::publish_moved(bool all) {
+  MapEstimate e;
+  e.steps = stats_.steps;
+  // Tracking uses the keyframes of the active window; older ones only serve relocalisation, for
+  // which a slightly stale snapshot does, and are brought up to date at the end.
+  const int first_tracked = all ? 0 : std::max(0, int(keyframes_.size()) - options_.mapping.active_window);
+  for (const auto& kf : keyframes_) {
+    const SE3d T = solver_->pose(kf->pose_key());
+    const Eigen::VectorXd c = solver_->vector(kf->code_key());
+    e.T_wk.push_back(T);
+    e.codes.push_back(c);
+    if (kf->id() < first_tracked) continue;
+    const auto snap = kf->snapshot();
+    const bool moved = !snap || (c - snap->code).norm() > options_.mapping.snapshot_code_change ||
+                       (snap->T_wk.inverse() * T).log().norm() > options_.mapping.snapshot_pose_change;
+    if (moved) {
+      kf->publish(T, c, tracker_options_.levels);
+      ++stats_.snapshots;
+    }
+  }
+  std::lock_guard<std::mutex> lock(estimate_mutex_);
+  estimate_ = std::move(e);
+}
+
+MapEstimate Mapper::estimate() const {
+  std::lock_guard<std::mutex> lock(estimate_mutex_);
+  return estimate_;
+}
+
+Eigen::MatrixXd Mapper::code_covariance(int keyframe_id) {
+  return solver_->marginal_covariance(keyframes_.at(keyframe_id)->code_key());
+}
+
+}  // namespace df

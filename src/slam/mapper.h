@@ -1,0 +1,99 @@
+#pragma once
+// The mapping back end of the system (paper section V-B): owns the incremental solver and the
+// graph builder, takes new keyframes and one-way frames, runs mapping steps (the coarse-to-fine
+// schedule, a few solver iterations, marginalisation of old one-way frames, local loop closure) and
+// publishes the keyframes' new tracking snapshots when their pose or code moved.
+//
+// Not thread-safe: one thread owns a Mapper (the System's mapping thread, or the caller in offline
+// mode). What other threads may read (keyframe poses and codes) is copied into a MapEstimate under
+// a lock after every step.
+#include <Eigen/Core>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "core/se3.h"
+#include "factors/factor_options.h"
+#include "features/feature_options.h"
+#include "graph/graph_options.h"
+#include "graph/incremental_solver.h"
+#include "slam/graph_builder.h"
+#include "slam/map_keyframe.h"
+#include "slam/slam_options.h"
+#include "track/tracker.h"
+
+namespace df {
+
+/// Keyframe poses and codes as of the last mapping step, by keyframe id.
+struct MapEstimate {
+  std::vector<SE3d> T_wk;
+  std::vector<Eigen::VectorXd> codes;
+  int steps = 0;  ///< mapping steps so far
+};
+
+struct MapperStats {
+  int steps = 0;
+  int iterations = 0;
+  int one_way_frames = 0;     ///< added in all
+  int marginalised = 0;       ///< one-way frames marginalised
+  int loops_local = 0;        ///< local loops closed
+  int loop_attempts = 0;      ///< local loop candidates verified by tracking
+  int matches = 0;            ///< BRISK matches in reprojection factors
+  int snapshots = 0;          ///< tracking snapshots republished
+  bool failed = false;        ///< a solver update failed (system not positive definite) at least once
+  // Where the mapping time went [ms, totals over the run].
+  UpdateTiming solver;        ///< the solver's own breakdown (linearisation, factorisation, ...)
+  double publish_ms = 0;      ///< rebuilding tracking snapshots of moved keyframes
+  double marginalise_ms = 0;  ///< marginalising one-way frames
+  double loops_ms = 0;        ///< verifying local loop candidates by tracking
+  double matching_ms = 0;     ///< BRISK matching and verification for reprojection factors
+};
+
+class Mapper {
+ public:
+  Mapper(const SlamOptions& slam, const FactorOptions& factors, const FeatureOptions& features,
+         const GraphOptions& graph, const TrackerOptions& tracker, int network_levels);
+
+  /// Adds a keyframe at T_wk (its tracked pose), connects it to the last `connections` keyframes
+  /// and to verified local loop candidates, and runs `iterations` solver iterations.
+  void add_keyframe(std::shared_ptr<MapKeyframe> kf, const SE3d& T_wk, int iterations);
+  /// Adds a one-way frame at T_wc, photometrically constrained by keyframe `keyframe_id`.
+  void add_one_way_frame(const std::shared_ptr<const SlamFrame>& frame, const SE3d& T_wc, int keyframe_id);
+  /// One mapping step: the schedule, marginalisation of one-way frames past their lifetime,
+  /// `iterations` solver iterations, snapshots.
+  void step(int iterations);
+  /// Offline end: every pair at level 0, every one-way frame marginalised, iterations to convergence.
+  void finish(int iterations);
+
+  /// True while pairs are not yet at level 0 or the last step did not converge.
+  bool busy() const { return builder_.pairs_in_schedule() > 0 || !converged_; }
+  MapEstimate estimate() const;  ///< thread-safe copy
+  const std::vector<std::shared_ptr<MapKeyframe>>& keyframes() const { return keyframes_; }
+  /// Marginal covariance of a keyframe's code (code units²), at the current linearisation point.
+  Eigen::MatrixXd code_covariance(int keyframe_id);
+  const MapperStats& stats() const { return stats_; }
+  std::vector<GraphEdge> edges() const { return builder_.edges(); }
+
+ private:
+  void apply(GraphBuilder::Change& change, int iterations);
+  void publish_moved(bool all = false);
+  void local_loops(const std::shared_ptr<MapKeyframe>& kf, const SE3d& T_wk, GraphBuilder::Change& change);
+
+  SlamOptions options_;
+  TrackerOptions tracker_options_;
+  Tracker loop_tracker_;
+  std::unique_ptr<IncrementalSolver> solver_;
+  GraphBuilder builder_;
+  std::vector<std::shared_ptr<MapKeyframe>> keyframes_;
+  struct OneWay {
+    int frame_id;
+    int steps;
+  };
+  std::vector<OneWay> one_way_;
+  bool converged_ = true;
+  MapperStats stats_;
+  mutable std::mutex estimate_mutex_;
+  MapEstimate estimate_;
+};
+
+}  // namespace df

@@ -1,0 +1,119 @@
+#pragma once
+// Every tunable of the SLAM system (`dfslam run`, DESIGN.md section 6), with its default and why.
+// Distances that decide keyframes are relative to the keyframe's median depth, so that they mean
+// the same at any map scale (a monocular map's scale is only as good as the network's prediction).
+#include <string>
+
+#include "core/options.h"
+
+namespace df {
+
+struct KeyframeSelectionOptions {
+  double min_inlier_ratio = 0.6;       ///< below this tracking inlier ratio: a new keyframe
+  /// translation from the keyframe / its median depth beyond which: a new keyframe (0.06 rather than
+  /// 0.12: better poses and depth on the TUM clip and on a generated loop, docs/slam.md)
+  double max_translation_ratio = 0.06;
+  double max_rotation_deg = 10;        ///< [deg] rotation from the keyframe beyond which: a new keyframe
+  int min_frames_between = 2;          ///< frames tracked at least between two keyframes
+  void visit(OptionsVisitor& v) {
+    v.field("min_inlier_ratio", min_inlier_ratio, "tracking inlier ratio below which a new keyframe is made");
+    v.field("max_translation_ratio", max_translation_ratio,
+            "translation from the keyframe over its median depth beyond which a new keyframe is made");
+    v.field("max_rotation_deg", max_rotation_deg, "rotation from the keyframe [deg] beyond which a new keyframe is made");
+    v.field("min_frames_between", min_frames_between, "fewest tracked frames between two keyframes");
+  }
+};
+
+struct MappingOptions {
+  /// "pho", "pho+rep", "pho+geo", "all": the factors connecting keyframes. pho+rep by default:
+  /// the reprojection factors widen the basin and cost little (docs/slam.md).
+  std::string factors = "pho+rep";
+  int connections = 3;          ///< each new keyframe is connected to the last N keyframes, both directions
+  int coarsest_level = 2;       ///< photometric factors of a new pair start at this pyramid level …
+  int steps_per_level = 1;      ///< … and move one level finer after this many mapping steps
+  int iterations_per_step = 3;  ///< solver iterations of one mapping step
+  int iterations_new_keyframe = 10;  ///< offline: iterations after a new keyframe (mapping to convergence)
+  /// The map counts as converged when a mapping step lowers the error by less than this share;
+  /// offline mode then runs no step until something new arrives.
+  double converged_relative_decrease = 1e-3;
+  /// Centre each code prior on the network's predicted code (the CVAE's conditional prior): with
+  /// the shipped weights the latent is far from N(0, I), and a zero-mean prior pulls every depth
+  /// towards the zero code's (docs/sfm.md).
+  bool prior_on_prediction = true;
+  int one_way_every = 3;        ///< every n-th tracked frame that is not a keyframe becomes a one-way frame (0: none)
+  int one_way_level = 1;        ///< pyramid level of a one-way frame's photometric factor
+  int one_way_lifetime = 4;     ///< mapping steps after which a one-way frame is marginalised
+  int active_window = 10;       ///< local loop closure looks at the last N keyframes
+  double loop_max_translation_ratio = 0.25;  ///< local loop candidate: translation / median depth below this
+  double loop_max_rotation_deg = 20;         ///< local loop candidate: rotation below this [deg]
+  double loop_min_inlier_ratio = 0.6;        ///< a local loop is accepted when tracking reaches this inlier ratio
+  double snapshot_code_change = 0.01;  ///< a keyframe's tracking problem is rebuilt when its code moved this far
+  double snapshot_pose_change = 1e-4;  ///< … or its pose (tangent norm)
+  int queue_capacity = 8;       ///< realtime mode: keyframes/one-way frames waiting for the mapper at most
+  void visit(OptionsVisitor& v) {
+    v.field("factors", factors, "factors between keyframes: pho, pho+rep, pho+geo or all");
+    v.field("connections", connections, "a new keyframe is connected to the last N keyframes");
+    v.field("coarsest_level", coarsest_level, "photometric factors of a new pair start at this pyramid level");
+    v.field("steps_per_level", steps_per_level, "mapping steps before a pair's photometric factor moves one level finer");
+    v.field("iterations_per_step", iterations_per_step, "solver iterations per mapping step");
+    v.field("iterations_new_keyframe", iterations_new_keyframe, "offline: solver iterations after a new keyframe");
+    v.field("converged_relative_decrease", converged_relative_decrease,
+            "a mapping step gaining less than this share of the error means converged");
+    v.field("prior_on_prediction", prior_on_prediction, "centre code priors on the predicted code (else zero)");
+    v.field("one_way_every", one_way_every, "every n-th tracked non-keyframe becomes a one-way frame (0: none)");
+    v.field("one_way_level", one_way_level, "pyramid level of one-way frames' photometric factors");
+    v.field("one_way_lifetime", one_way_lifetime, "mapping steps before a one-way frame is marginalised");
+    v.field("active_window", active_window, "local loop closure considers the last N keyframes");
+    v.field("loop_max_translation_ratio", loop_max_translation_ratio, "local loop: translation / median depth below this");
+    v.field("loop_max_rotation_deg", loop_max_rotation_deg, "local loop: rotation below this [deg]");
+    v.field("loop_min_inlier_ratio", loop_min_inlier_ratio, "local loop: tracking inlier ratio needed to accept");
+    v.field("snapshot_code_change", snapshot_code_change, "rebuild a keyframe's tracking problem when its code moved this far");
+    v.field("snapshot_pose_change", snapshot_pose_change, "... or its pose (tangent norm)");
+    v.field("queue_capacity", queue_capacity, "realtime: mapping jobs waiting at most");
+  }
+};
+
+struct FrontEndOptions {
+  bool motion_model = true;  ///< start tracking from the constant-velocity prediction (else the last pose)
+  /// Rotation hypotheses [deg] tried at the coarsest level when the first attempt is lost (about
+  /// the camera's x and y axes, ±this), as DSO does when it is unsure; 0: none.
+  double rotation_hypothesis_deg = 4;
+  /// Lost test against a wrong convergence: a frame whose velocity jumps past this multiple of
+  /// the previous one (and past max_rotation_step_deg) is re-tracked from the other starts.
+  double max_rotation_step_deg = 12;
+  void visit(OptionsVisitor& v) {
+    v.field("motion_model", motion_model, "start tracking from the constant-velocity prediction");
+    v.field("rotation_hypothesis_deg", rotation_hypothesis_deg,
+            "rotation hypotheses tried when tracking is lost [deg]; 0: none");
+    v.field("max_rotation_step_deg", max_rotation_step_deg,
+            "a tracked rotation step above this [deg] is checked against the other starts");
+  }
+};
+
+/// What `dfslam run` writes (slam/run_outputs.h).
+struct OutputOptions {
+  int cloud_stride = 2;           ///< every n-th pixel in x and y of each keyframe goes into map.ply
+  double max_relative_sigma = 0.3;  ///< points whose σ_d / d exceeds this are left out of map.ply
+  /// confidence = exp(−(σ_d / d) / confidence_scale): 0.37 at this relative standard deviation
+  double confidence_scale = 0.1;
+  void visit(OptionsVisitor& v) {
+    v.field("cloud_stride", cloud_stride, "map.ply takes every n-th pixel of each keyframe, >= 1");
+    v.field("max_relative_sigma", max_relative_sigma, "map.ply leaves out points with sigma_d / d above this");
+    v.field("confidence_scale", confidence_scale, "confidence = exp(-(sigma_d / d) / this)");
+  }
+};
+
+struct SlamOptions {
+  KeyframeSelectionOptions keyframes;
+  MappingOptions mapping;
+  FrontEndOptions front_end;
+  OutputOptions output;
+  void visit(OptionsVisitor& v) {
+    v.section("keyframes", keyframes, "keyframe selection");
+    v.section("mapping", mapping, "the keyframe map: factors, schedule, one-way frames, local loops");
+    v.section("front_end", front_end, "frame tracking: motion model, hypotheses, lost test");
+    v.section("output", output, "outputs of dfslam run: point cloud density and confidence");
+  }
+};
+
+}  // namespace df

@@ -1,0 +1,386 @@
+#include "slam/system.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/error.h"
+#include "features/keypoints.h"
+#include "net/depth_net.h"
+#include "slam/graph_builder.h"
+#include "slam/sfm_experiment.h"
+#include "track/relocaliser.h"
+
+namespace df {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+double rotation_deg(const SE3d& T) { return T.so3().log().norm() * 180.0 / M_PI; }
+
+/// Pixels whose gradient magnitude exceeds this count as texture [intensity per pixel].
+constexpr float kTextureGradient = 0.02f;
+/// A frame with fewer such pixels than this share cannot be tracked (black, saturated, blank).
+constexpr double kMinTextureShare = 0.01;
+
+}  // namespace
+
+struct System::Detector {
+  explicit Detector(const KeypointOptions& o) : brisk(o) {}
+  BriskDetector brisk;
+};
+
+System::System(const SystemConfig& config, const net::DepthNet& net, RunMode mode)
+    : config_(config),
+      net_(net),
+      mode_(mode),
+      camera_(net.config().camera(0)),
+      frame_levels_(std::max(config.tracker.levels, net.config().levels)),
+      tracker_(config.tracker),
+      detector_(std::make_unique<Detector>(config.features.keypoints)),
+      mapper_(config.slam, config.factors, config.features, config.graph, config.tracker, net.config().levels) {
+  if (config.tracker.levels < 1) throw UsageError("track.tracker.levels must be >= 1");
+  if (config.slam.mapping.connections < 1) throw UsageError("slam.mapping.connections must be >= 1");
+  if (mode_ == RunMode::kRealtime) mapping_thread_ = std::thread([this] { mapping_loop(); });
+}
+
+System::~System() {
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    stop_ = true;
+  }
+  queue_cv_.notify_all();
+  if (mapping_thread_.joinable()) mapping_thread_.join();
+}
+
+std::vector<std::shared_ptr<MapKeyframe>> System::keyframes() const {
+  std::lock_guard<std::mutex> lock(keyframes_mutex_);
+  return keyframes_;
+}
+
+bool System::textureless(const SlamFrame& frame) const {
+  const ImageF& img = frame.pyramid.size() > 1 ? frame.pyramid[1] : frame.pyramid[0];
+  int textured = 0;
+  for (int y = 1; y + 1 < img.height(); ++y)
+    for (int x = 1; x + 1 < img.width(); ++x) {
+      const float gx = 0.5f * (img(x + 1, y) - img(x - 1, y)), gy = 0.5f * (img(x, y + 1) - img(x, y - 1));
+      textured += gx * gx + gy * gy > kTextureGradient * kTextureGradient;
+    }
+  return textured < kMinTextureShare * img.width() * img.height();
+}
+
+std::shared_ptr<MapKeyframe> System::make_keyframe(const std::shared_ptr<const SlamFrame>& frame, const SE3d& T_wc) {
+  auto t0 = Clock::now();
+  const net::Prediction p = net_.predict(frame->gray());
+  std::vector<ProximityLevel> levels;
+  for (const net::LevelPrediction& L : p.levels) levels.push_back({L.p0, L.J, L.log_b});
+  const net::NetConfig& c = net_.config();
+  auto network = std::make_shared<const Keyframe>(
+      df::make_keyframe(frame->gray(), camera_, std::move(levels), c.avg_depth, c.code_size));
+  const double network_ms = ms_since(t0);
+  t0 = Clock::now();
+  FrameFeatures features;
+  if (parse_factor_set(config_.slam.mapping.factors) & kSfmReprojection) features = detector_->brisk.detect(frame->gray());
+  const double features_ms = ms_since(t0);
+  int id;
+  {
+    std::lock_guard<std::mutex> lock(keyframes_mutex_);
+    id = int(keyframes_.size());
+  }
+  auto kf = std::make_shared<MapKeyframe>(id, frame, network, p.code.cast<double>(), std::move(features));
+  t0 = Clock::now();
+  kf->publish(T_wc, kf->predicted_code(), config_.tracker.levels);
+  const double snapshot_ms = ms_since(t0);
+  {
+    std::lock_guard<std::mutex> lock(keyframes_mutex_);
+    keyframes_.push_back(kf);
+  }
+  std::lock_guard<std::mutex> lock(timing_mutex_);
+  timings_.network.push_back(network_ms);
+  timings_.features.push_back(features_ms);
+  timings_.snapshot.push_back(snapshot_ms);
+  return kf;
+}
+
+void System::start_map(const std::shared_ptr<const SlamFrame>& frame, FrameRecord& r) {
+  auto kf = make_keyframe(frame, SE3d());
+  r.keyframe = kf->id();
+  r.new_keyframe = true;
+  r.inlier_ratio = 1;
+  frames_since_keyframe_ = 0;
+  push({kf, nullptr, SE3d(), -1});
+}
+
+int System::closest_keyframe(const SE3d& T_wc) const {
+  std::lock_guard<std::mutex> lock(keyframes_mutex_);
+  const int n = int(keyframes_.size());
+  const int first = std::max(0, n - config_.slam.mapping.active_window);
+  int best = n - 1;
+  double best_d = 1e300;
+  for (int k = first; k < n; ++k) {
+    const auto s = keyframes_[k]->snapshot();
+    const SE3d rel = s->T_wk.inverse() * T_wc;
+    const double d = rel.translation().norm() / std::max(1e-3, s->median_depth) + rel.so3().log().norm();
+    // Ties (and near ties) go to the newest keyframe: its depth is the freshest.
+    if (d < best_d - 1e-9 || (std::abs(d - best_d) <= 1e-9 && k > best)) {
+      best_d = d;
+      best = k;
+    }
+  }
+  return best;
+}
+
+SE3d System::world_pose(const FrameRecord& r) const {
+  std::lock_guard<std::mutex> lock(keyframes_mutex_);
+  return keyframes_[r.keyframe]->snapshot()->T_wk * r.T_kc;
+}
+
+void System::track(const SlamFrame& frame, FrameRecord& r) {
+  const FrontEndOptions& fe = config_.slam.front_end;
+  const FrameRecord& prev = records_[*last_tracked_];
+  const SE3d T_prev = world_pose(prev);
+  const SE3d T_pred = fe.motion_model && velocity_ ? T_prev * *velocity_ : T_prev;
+  const int k = closest_keyframe(T_pred);
+  std::shared_ptr<const TrackingSnapshot> snap;
+  {
+    std::lock_guard<std::mutex> lock(keyframes_mutex_);
+    snap = keyframes_[k]->snapshot();
+  }
+  TrackResult best = tracker_.track(*snap->problem, frame.pyramid, T_pred);
+  // A wrong convergence often shows as an implausible jump in rotation: try the other starts too.
+  const bool suspicious = !best.lost && rotation_deg(T_prev.inverse() * best.T_wc) > fe.max_rotation_step_deg;
+  if (best.lost || suspicious) {
+    std::vector<SE3d> starts = {T_prev};
+    if (fe.rotation_hypothesis_deg > 0) {
+      const double a = fe.rotation_hypothesis_deg * M_PI / 180.0;
+      for (int axis = 0; axis < 2; ++axis)
+        for (double s : {-1.0, 1.0}) {
+          SE3d::Tangent xi = SE3d::Tangent::Zero();
+          xi[3 + axis] = s * a;
+          starts.push_back(T_pred * SE3d::exp(xi));
+        }
+    }
+    const int coarsest = std::min(config_.tracker.levels, snap->problem->num_levels()) - 1;
+    double best_coarse = 1e300;
+    std::optional<SE3d> start;
+    for (const SE3d& s : starts) {
+      const TrackResult c = tracker_.track(*snap->problem, frame.pyramid, s, coarsest);
+      if (!c.lost && c.error < best_coarse) {
+        best_coarse = c.error;
+        start = c.T_wc;
+      }
+    }
+    if (start) {
+      const TrackResult refined = tracker_.track(*snap->problem, frame.pyramid, *start);
+      if (!refined.lost && (best.lost || refined.error < best.error)) best = refined;
+    }
+  }
+  if (best.lost) {
+    // Relocalisation against every keyframe at low resolution, then refined at full resolution.
+    std::vector<std::shared_ptr<const TrackingSnapshot>> snaps;
+    for (const auto& kf : keyframes()) snaps.push_back(kf->snapshot());
+    std::vector<const TrackingProblem*> problems;
+    for (const auto& s : snaps) problems.push_back(s->problem.get());
+    const RelocalisationResult reloc = relocalise(tracker_, problems, frame.pyramid);
+    if (reloc.keyframe >= 0) {
+      const TrackResult refined = tracker_.track(*problems[reloc.keyframe], frame.pyramid, reloc.track.T_wc);
+      if (!refined.lost) {
+        best = refined;
+        snap = snaps[reloc.keyframe];
+        r.relocalised = true;
+        r.keyframe = reloc.keyframe;
+      }
+    }
+  } else {
+    r.keyframe = k;
+  }
+  r.lost = best.lost;
+  r.inlier_ratio = best.inlier_ratio;
+  r.error = best.error;
+  if (!r.lost) r.T_kc = snap->T_wk.inverse() * best.T_wc;
+}
+
+const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& frame) {
+  if (int(frame->pyramid.size()) < frame_levels_)
+    throw std::invalid_argument("System::add_frame: the frame has fewer pyramid levels than the system needs");
+  FrameRecord r;
+  r.id = frame->id;
+  r.timestamp = frame->timestamp;
+  const auto t0 = Clock::now();
+  if (textureless(*frame)) {
+    r.lost = true;
+    r.textureless = true;
+  } else if (!last_tracked_) {
+    start_map(frame, r);
+  } else {
+    track(*frame, r);
+    if (r.relocalised) ++relocalised_;
+  }
+  const double track_ms = ms_since(t0);
+  if (r.lost) {
+    ++lost_;
+    velocity_.reset();  // the motion is unknown after a gap
+    records_.push_back(r);
+  } else {
+    if (last_tracked_ && !r.new_keyframe) {
+      const SE3d T_prev = world_pose(records_[*last_tracked_]);
+      velocity_ = T_prev.inverse() * world_pose(r);
+      ++frames_since_keyframe_;
+      // Keyframe selection: the tracked frame has drifted from its keyframe's view.
+      const auto s = keyframes()[r.keyframe]->snapshot();
+      const KeyframeSelectionOptions& ks = config_.slam.keyframes;
+      const double ratio = r.T_kc.translation().norm() / std::max(1e-3, s->median_depth);
+      const bool need = r.inlier_ratio < ks.min_inlier_ratio || ratio > ks.max_translation_ratio ||
+                        rotation_deg(r.T_kc) > ks.max_rotation_deg;
+      if (need && frames_since_keyframe_ >= ks.min_frames_between) {
+        const SE3d T_wc = s->T_wk * r.T_kc;
+        auto kf = make_keyframe(frame, T_wc);
+        r.keyframe = kf->id();
+        r.T_kc = SE3d();
+        r.new_keyframe = true;
+        frames_since_keyframe_ = 0;
+        tracked_since_one_way_ = 0;
+        push({kf, nullptr, T_wc, -1});
+      } else if (config_.slam.mapping.one_way_every > 0 &&
+                 ++tracked_since_one_way_ >= config_.slam.mapping.one_way_every) {
+        tracked_since_one_way_ = 0;
+        bool room;
+        {
+          std::lock_guard<std::mutex> lock(queue_mutex_);
+          room = int(queue_.size()) * 2 < std::max(1, config_.slam.mapping.queue_capacity);
+        }
+        if (room) {
+          const int newest = int(keyframes().size()) - 1;
+          r.one_way = true;
+          push({nullptr, frame, s->T_wk * r.T_kc, newest});
+        }
+      }
+    }
+    records_.push_back(r);
+    last_tracked_ = int(records_.size()) - 1;
+  }
+  {
+    std::lock_guard<std::mutex> lock(timing_mutex_);
+    timings_.track.push_back(track_ms);
+  }
+  if (mode_ == RunMode::kOffline) offline_mapping();
+  return records_.back();
+}
+
+void System::push(Job job) {
+  {
+    std::unique_lock<std::mutex> lock(queue_mutex_);
+    // Only keyframes wait for room (one-way frames are skipped above when the queue fills).
+    queue_cv_.wait(lock, [&] { return stop_ || int(queue_.size()) < std::max(1, config_.slam.mapping.queue_capacity); });
+    queue_.push_back(std::move(job));
+  }
+  queue_cv_.notify_all();
+}
+
+void System::run_job(Job& job, int keyframe_iterations) {
+  const auto t0 = Clock::now();
+  if (job.keyframe)
+    mapper_.add_keyframe(job.keyframe, job.T_wc, keyframe_iterations);
+  else
+    mapper_.add_one_way_frame(job.frame, job.T_wc, job.keyframe_id);
+  std::lock_guard<std::mutex> lock(timing_mutex_);
+  timings_.mapping.push_back(ms_since(t0));
+}
+
+void System::offline_mapping() {
+  std::deque<Job> jobs;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    jobs.swap(queue_);
+  }
+  queue_cv_.notify_all();
+  for (Job& j : jobs) run_job(j, config_.slam.mapping.iterations_new_keyframe);
+  // A step when there is something new or the map has not converged yet: the schedule moves on
+  // and one-way frames age, as in realtime mode; a converged map with nothing new is left alone.
+  if (mapper_.keyframes().empty() || (jobs.empty() && !mapper_.busy())) return;
+  const auto t0 = Clock::now();
+  mapper_.step(config_.slam.mapping.iterations_per_step);
+  std::lock_guard<std::mutex> lock(timing_mutex_);
+  timings_.mapping.push_back(ms_since(t0));
+}
+
+void System::mapping_loop() {
+  for (;;) {
+    std::optional<Job> job;
+    {
+      std::unique_lock<std::mutex> lock(queue_mutex_);
+      if (queue_.empty() && !stop_ && !mapper_.busy()) queue_cv_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+      if (!queue_.empty()) {
+        job = std::move(queue_.front());
+        queue_.pop_front();
+      } else if (stop_) {
+        return;
+      }
+    }
+    queue_cv_.notify_all();
+    if (job) {
+      run_job(*job, config_.slam.mapping.iterations_per_step);
+    } else if (!mapper_.keyframes().empty()) {
+      const auto t0 = Clock::now();
+      mapper_.step(config_.slam.mapping.iterations_per_step);
+      std::lock_guard<std::mutex> lock(timing_mutex_);
+      timings_.mapping.push_back(ms_since(t0));
+    }
+  }
+}
+
+void System::finish() {
+  if (mapping_thread_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(queue_mutex_);
+      stop_ = true;  // the loop drains the queue before it returns
+    }
+    queue_cv_.notify_all();
+    mapping_thread_.join();
+  } else {
+    offline_mapping();
+  }
+  if (!mapper_.keyframes().empty()) mapper_.finish(config_.slam.mapping.iterations_new_keyframe * 3);
+}
+
+Trajectory System::trajectory() const {
+  const MapEstimate e = mapper_.estimate();
+  Trajectory t;
+  for (const FrameRecord& r : records_) {
+    if (r.lost || r.keyframe < 0) continue;
+    const SE3d T_wk = r.keyframe < int(e.T_wk.size()) ? e.T_wk[r.keyframe] : keyframes()[r.keyframe]->snapshot()->T_wk;
+    t.push_back({r.timestamp, T_wk * r.T_kc});
+  }
+  return t;
+}
+
+Trajectory System::keyframe_trajectory() const {
+  const MapEstimate e = mapper_.estimate();
+  const auto kfs = keyframes();
+  Trajectory t;
+  for (std::size_t k = 0; k < kfs.size() && k < e.T_wk.size(); ++k) t.push_back({kfs[k]->frame().timestamp, e.T_wk[k]});
+  return t;
+}
+
+ImageF System::depth_sigma(int id) {
+  const auto kf = keyframes().at(id);
+  const Eigen::MatrixXd cov = mapper_.code_covariance(id);
+  const Eigen::VectorXd code = mapper_.estimate().codes.at(id);
+  const KeyframeLevel& L = kf->network()->level(0);
+  const int C = kf->network()->code_size();
+  const double a = kf->network()->avg_depth();
+  const Eigen::MatrixXf covf = cov.cast<float>();
+  const Eigen::VectorXf codef = code.cast<float>();
+  ImageF sigma(L.width(), L.height(), 0.f);
+  for (int i = 0; i < L.width() * L.height(); ++i) {
+    const Eigen::Map<const Eigen::RowVectorXf> J(L.jacobian(i, C), C);
+    const float p = L.p0.data()[i] + J.dot(codef);
+    if (!(p > 0.f && p < 1.f)) continue;
+    const float var_p = std::max(0.f, (J * covf).dot(J));
+    sigma.data()[i] = float(a / (double(p) * p) * std::sqrt(var_p));
+  }
+  return sigma;
+}
+
+}  // namespace df

@@ -1,0 +1,155 @@
+#pragma once
+// The DeepFactors system (paper section V, DESIGN.md section 6). Frames are tracked on the
+// caller's thread against the closest keyframe's current tracking snapshot; keyframes (network
+// prediction + BRISK features) and one-way frames are made there too and handed to the Mapper
+// through a bounded queue. In offline mode the caller's thread then runs the mapping itself, to
+// convergence and deterministically; in realtime mode a mapping thread owns the Mapper, and
+// tracking never waits for it (it tracks against whatever snapshot was last published).
+//
+// Poses: T_wc, camera to world [m]. Each frame's pose is kept relative to the keyframe it was
+// tracked against (T_kc), so the trajectory follows every later correction of the map.
+#include <Eigen/Core>
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "core/pinhole_camera.h"
+#include "core/se3.h"
+#include "core/trajectory.h"
+#include "factors/factor_options.h"
+#include "features/feature_options.h"
+#include "graph/graph_options.h"
+#include "slam/frame.h"
+#include "slam/map_keyframe.h"
+#include "slam/mapper.h"
+#include "slam/slam_options.h"
+#include "track/tracker.h"
+#include "track/tracker_options.h"
+
+namespace df {
+namespace net {
+class DepthNet;
+}
+
+enum class RunMode {
+  kOffline,   ///< every frame processed, mapping on the caller's thread to convergence, deterministic
+  kRealtime,  ///< a mapping thread; the caller's thread only tracks (frames may be dropped by the runner)
+};
+
+/// Everything the system is configured with.
+struct SystemConfig {
+  SlamOptions slam;
+  TrackerOptions tracker;
+  FactorOptions factors;
+  FeatureOptions features;
+  GraphOptions graph;
+};
+
+/// What happened to one frame.
+struct FrameRecord {
+  int id = 0;
+  double timestamp = 0;
+  int keyframe = -1;      ///< the keyframe it was tracked against (−1: lost before any tracking)
+  SE3d T_kc;              ///< its pose relative to that keyframe
+  bool lost = false;      ///< not tracked: it has no pose in the trajectory
+  bool relocalised = false;
+  bool new_keyframe = false;  ///< this frame became keyframe `keyframe`
+  bool one_way = false;       ///< handed to the mapper as a one-way frame
+  bool textureless = false;   ///< too little image gradient to track (black, saturated, blank)
+  double inlier_ratio = 0;
+  double error = 0;
+};
+
+/// Wall-clock time per stage [ms], one entry per occurrence.
+struct StageTimings {
+  std::vector<double> track, network, features, mapping, snapshot;
+};
+
+class System {
+ public:
+  /// `net` must outlive the system; its camera (NetConfig::camera) is the system's camera.
+  System(const SystemConfig& config, const net::DepthNet& net, RunMode mode);
+  ~System();
+  System(const System&) = delete;
+  System& operator=(const System&) = delete;
+
+  const PinholeCamera& camera() const { return camera_; }
+  /// Pyramid levels a frame must have (FramePipeline's `levels`).
+  int frame_levels() const { return frame_levels_; }
+
+  /// Tracks `frame` and, as needed, makes it a keyframe or a one-way frame; offline, then maps.
+  const FrameRecord& add_frame(const std::shared_ptr<const SlamFrame>& frame);
+  /// Ends the run: the mapping thread drains its queue and stops; the map is optimised to
+  /// convergence (offline and realtime alike, so the outputs are the converged map).
+  void finish();
+
+  /// Every tracked frame's pose at the current map, in input order (lost frames left out).
+  Trajectory trajectory() const;
+  /// Keyframe poses at the current map.
+  Trajectory keyframe_trajectory() const;
+  const std::vector<FrameRecord>& records() const { return records_; }
+  /// The keyframes (after finish(): safe to read from the caller's thread).
+  std::vector<std::shared_ptr<MapKeyframe>> keyframes() const;
+  MapEstimate estimate() const { return mapper_.estimate(); }
+  /// Per-pixel standard deviation of keyframe `id`'s level-0 depth [m] from the marginal
+  /// covariance of its code: σ_p² = J Σ_c Jᵀ, σ_d = a/p² · σ_p. After finish() only.
+  ImageF depth_sigma(int id);
+  /// The mapper's counters and edges: after finish() only (the mapping thread owns them before).
+  const MapperStats& mapper_stats() const { return mapper_.stats(); }
+  std::vector<GraphEdge> edges() const { return mapper_.edges(); }
+  const StageTimings& timings() const { return timings_; }
+  int lost() const { return lost_; }
+  int relocalised() const { return relocalised_; }
+
+ private:
+  struct Job {
+    std::shared_ptr<MapKeyframe> keyframe;  ///< a new keyframe, or
+    std::shared_ptr<const SlamFrame> frame; ///< a one-way frame
+    SE3d T_wc;
+    int keyframe_id = -1;  ///< the one-way frame's keyframe
+  };
+  void start_map(const std::shared_ptr<const SlamFrame>& frame, FrameRecord& r);
+  std::shared_ptr<MapKeyframe> make_keyframe(const std::shared_ptr<const SlamFrame>& frame, const SE3d& T_wc);
+  void track(const SlamFrame& frame, FrameRecord& r);
+  int closest_keyframe(const SE3d& T_wc) const;
+  bool textureless(const SlamFrame& frame) const;
+  void push(Job job);
+  void run_job(Job& job, int keyframe_iterations);
+  void offline_mapping();
+  void mapping_loop();
+  SE3d world_pose(const FrameRecord& r) const;  ///< at the current snapshots
+
+  SystemConfig config_;
+  const net::DepthNet& net_;
+  RunMode mode_;
+  PinholeCamera camera_;
+  int frame_levels_;
+  Tracker tracker_;
+  struct Detector;
+  std::unique_ptr<Detector> detector_;
+  Mapper mapper_;
+
+  mutable std::mutex keyframes_mutex_;
+  std::vector<std::shared_ptr<MapKeyframe>> keyframes_;
+
+  std::mutex queue_mutex_;
+  std::condition_variable queue_cv_;
+  std::deque<Job> queue_;
+  bool stop_ = false;
+  std::thread mapping_thread_;
+  std::mutex timing_mutex_;
+
+  std::vector<FrameRecord> records_;
+  std::optional<int> last_tracked_;     ///< index into records_ of the last tracked frame
+  std::optional<SE3d> velocity_;        ///< T_{prev-1}⁻¹ · T_prev
+  int frames_since_keyframe_ = 0;
+  int tracked_since_one_way_ = 0;
+  int lost_ = 0, relocalised_ = 0;
+  StageTimings timings_;
+};
+
+}  // namespace df

@@ -1,0 +1,196 @@
+// The system's data model: the frame pipeline, keyframes with versioned tracking snapshots
+// (consistent under concurrent publishing and tracking), and the graph builder's keys, factor
+// bookkeeping and coarse-to-fine schedule.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "core/error.h"
+#include "core/image_ops.h"
+#include "factors/keyframe.h"
+#include "io/open_sequence.h"
+#include "factors/photometric_factor.h"
+#include "slam/graph_builder.h"
+#include "slam/map_keyframe.h"
+#include "slam/sfm_experiment.h"
+#include "slam_test_data.h"
+
+namespace df {
+namespace {
+
+struct Fixture {
+  std::unique_ptr<Sequence> seq;
+  std::unique_ptr<FramePipeline> pipeline;
+};
+
+Fixture open_fixture() {
+  Fixture f;
+  f.seq = open_sequence(test::generated_sequence("office", "loop", 90, 11), IoOptions());
+  f.pipeline = std::make_unique<FramePipeline>(f.seq->calibration().colour,
+                                               test::shipped_network().config().camera(0), 4);
+  return f;
+}
+
+std::shared_ptr<MapKeyframe> keyframe_of(const Fixture& f, int id, int index) {
+  const Frame frame = f.seq->load(std::size_t(index));
+  auto sf = f.pipeline->process(index, frame.timestamp, frame.colour, "test");
+  const net::DepthNet& net = test::shipped_network();
+  const net::Prediction p = net.predict(sf->gray());
+  std::vector<ProximityLevel> levels;
+  for (const auto& L : p.levels) levels.push_back({L.p0, L.J, L.log_b});
+  auto kf = std::make_shared<const Keyframe>(
+      make_keyframe(sf->gray(), net.config().camera(0), levels, net.config().avg_depth, net.config().code_size));
+  BriskDetector brisk;
+  auto mk = std::make_shared<MapKeyframe>(id, sf, kf, p.code.cast<double>(), brisk.detect(sf->gray()));
+  mk->publish(*frame.T_wc, mk->predicted_code(), 3);
+  return mk;
+}
+
+TEST(FramePipeline, RectifiesOntoTheNetworkCamera) {
+  const Fixture f = open_fixture();
+  const Frame frame = f.seq->load(0);
+  const auto sf = f.pipeline->process(7, 1.5, frame.colour, "test");
+  EXPECT_EQ(sf->id, 7);
+  EXPECT_EQ(sf->timestamp, 1.5);
+  ASSERT_EQ(sf->pyramid.size(), 4u);
+  EXPECT_EQ(sf->gray().width(), 256);
+  EXPECT_EQ(sf->gray().height(), 192);
+  EXPECT_EQ(sf->pyramid[3].width(), 32);
+  EXPECT_EQ(sf->colour.width(), 256);
+}
+
+TEST(FramePipeline, RefusesImagesOfAnotherSize) {
+  const Fixture f = open_fixture();
+  EXPECT_INPUT_ERROR(f.pipeline->process(0, 0, ImageRgb8(640, 480), "frame_17.png"), "frame_17.png");
+}
+
+TEST(FramePipeline, RefusesACalibrationThatCannotCoverTheNetworkView) {
+  CameraModel tele;
+  tele.pinhole = {2000, 2000, 319.5, 239.5, 640, 480};  // a 18° lens: the network expects ~63°
+  EXPECT_INPUT_ERROR(FramePipeline(tele, test::shipped_network().config().camera(0), 4, "calib.yaml"), "calib.yaml");
+}
+
+TEST(MapKeyframe, PublishingMakesNewVersionsWithTheirOwnDepth) {
+  const Fixture f = open_fixture();
+  auto kf = keyframe_of(f, 0, 0);
+  const auto s1 = kf->snapshot();
+  EXPECT_EQ(s1->version, 1u);
+  EXPECT_GT(s1->median_depth, 0.3);
+  EXPECT_GT(s1->problem->levels[0].size(), 10000);
+  Eigen::VectorXd code = kf->predicted_code();
+  code[0] += 1.0;
+  kf->publish(s1->T_wk, code, 3);
+  const auto s2 = kf->snapshot();
+  EXPECT_EQ(s2->version, 2u);
+  EXPECT_NE(s2->median_depth, s1->median_depth);
+  EXPECT_EQ(s1->version, 1u);  // the old snapshot is untouched for whoever still holds it
+  EXPECT_EQ(s1->code, kf->predicted_code());
+}
+
+TEST(MapKeyframe, SnapshotsStayConsistentUnderConcurrentPublishing) {
+  const Fixture f = open_fixture();
+  auto kf = keyframe_of(f, 0, 0);
+  std::atomic<bool> done{false};
+  std::thread publisher([&] {
+    for (int k = 1; k <= 20; ++k) {
+      SE3d::Tangent xi = SE3d::Tangent::Zero();
+      xi[0] = 0.01 * k;
+      Eigen::VectorXd code = kf->predicted_code();
+      code[1] += 0.05 * k;
+      kf->publish(SE3d::exp(xi), code, 3);
+    }
+    done = true;
+  });
+  std::uint64_t last = 0;
+  int reads = 0;
+  while (!done || reads < 5) {
+    const auto s = kf->snapshot();
+    ASSERT_GE(s->version, last);
+    last = s->version;
+    // The problem was built at the snapshot's own pose and code.
+    EXPECT_EQ((s->problem->T_wk.translation() - s->T_wk.translation()).norm(), 0.0);
+    if (s->version > 1) EXPECT_NEAR(s->T_wk.translation().x(), 0.01 * double(s->version - 1), 1e-12);
+    ++reads;
+  }
+  publisher.join();
+  EXPECT_EQ(kf->snapshot()->version, 21u);
+}
+
+TEST(GraphBuilder, KeysFactorsAndTheCoarseToFineSchedule) {
+  const Fixture f = open_fixture();
+  auto a = keyframe_of(f, 0, 0), b = keyframe_of(f, 1, 6);
+  MappingOptions mo;
+  mo.coarsest_level = 2;
+  mo.steps_per_level = 1;
+  GraphBuilder builder(mo, FactorOptions(), FeatureOptions(), parse_factor_set("pho+rep"), 3);
+  GraphOptions go;
+  go.max_iterations_per_update = 1;
+  IncrementalSolver solver(go);
+
+  GraphBuilder::Change c;
+  builder.add_keyframe(*a, a->snapshot()->T_wk, c);
+  builder.add_keyframe(*b, b->snapshot()->T_wk, c);
+  const int matches = builder.connect(a, b, false, c);
+  EXPECT_GT(matches, 10);
+  // Code priors ×2, the gauge prior, photometric ×2 and reprojection ×2.
+  EXPECT_EQ(c.factors.size(), 7u);
+  EXPECT_TRUE(c.values.contains(Key::keyframe_pose(1)));
+  EXPECT_TRUE(c.values.contains(Key::keyframe_code(1)));
+  UpdateStats s = solver.update(c.factors, c.values, c.remove);
+  builder.commit(c, s);
+  EXPECT_TRUE(builder.connected(0, 1));
+  EXPECT_TRUE(builder.connected(1, 0));
+  EXPECT_EQ(builder.pairs_in_schedule(), 1);
+  GraphBuilder::Change again;
+  EXPECT_EQ(builder.connect(b, a, false, again), 0);  // already connected: nothing added
+  EXPECT_TRUE(again.empty());
+
+  // Two steps take the pair from level 2 to level 0; each swaps its two photometric factors.
+  for (int step = 0; step < 2; ++step) {
+    GraphBuilder::Change next;
+    builder.advance_schedule(next);
+    EXPECT_EQ(next.remove.size(), 2u);
+    EXPECT_EQ(next.factors.size(), 2u);
+    const auto* pho = dynamic_cast<const PhotometricFactor*>(next.factors[0].get());
+    ASSERT_NE(pho, nullptr);
+    EXPECT_EQ(pho->level(), 1 - step);
+    for (FactorId id : next.remove) EXPECT_NO_THROW(solver.factor(id));
+    s = solver.update(next.factors, next.values, next.remove);
+    builder.commit(next, s);
+    EXPECT_EQ(solver.num_factors(), 7u);
+  }
+  EXPECT_EQ(builder.pairs_in_schedule(), 0);
+  GraphBuilder::Change none;
+  builder.advance_schedule(none);
+  EXPECT_TRUE(none.empty());
+  const auto edges = builder.edges();
+  EXPECT_EQ(edges.size(), 2u);  // photometric and reprojection between 0 and 1
+}
+
+TEST(GraphBuilder, OneWayFramesAndFactorSets) {
+  EXPECT_THROW(parse_factor_set("rep"), UsageError);  // the system always needs the photometric factor
+  EXPECT_EQ(parse_factor_set("all"), kSfmPhotometric | kSfmReprojection | kSfmGeometric);
+  MappingOptions bad;
+  bad.coarsest_level = 3;
+  EXPECT_THROW(GraphBuilder(bad, FactorOptions(), FeatureOptions(), kSfmPhotometric, 3), UsageError);
+
+  const Fixture f = open_fixture();
+  auto a = keyframe_of(f, 0, 0);
+  GraphBuilder builder(MappingOptions(), FactorOptions(), FeatureOptions(), kSfmPhotometric, 3);
+  GraphBuilder::Change c;
+  builder.add_keyframe(*a, a->snapshot()->T_wk, c);
+  const Frame frame = f.seq->load(2);
+  auto sf = f.pipeline->process(2, frame.timestamp, frame.colour, "test");
+  auto images = std::make_shared<const Keyframe>(make_keyframe(sf->gray(), a->network()->level(0).camera, {},
+                                                               a->network()->avg_depth(), a->network()->code_size(), 3));
+  builder.add_one_way_frame(2, images, *frame.T_wc, a, c);
+  EXPECT_TRUE(c.values.contains(Key::frame_pose(2)));
+  EXPECT_EQ(builder.edges().size(), 1u);
+  EXPECT_EQ(builder.edges()[0].kind, EdgeKind::kOneWay);
+  builder.forget_one_way_frame(2);
+  EXPECT_TRUE(builder.edges().empty());
+}
+
+}  // namespace
+}  // namespace df

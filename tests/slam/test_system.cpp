@@ -1,0 +1,187 @@
+// The whole system end to end on generated sequences: it tracks every frame, makes keyframes and
+// one-way frames (all marginalised at the end), keeps the trajectory error bounded, is
+// deterministic offline, writes outputs io reads back, and recovers from black frames and jumps.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "eval/ate.h"
+#include "io/depth_png.h"
+#include "io/image_file.h"
+#include "io/open_sequence.h"
+#include "io/ply_file.h"
+#include "io/trajectory_file.h"
+#include "slam/run_evaluation.h"
+#include "slam/run_outputs.h"
+#include "slam/sequence_runner.h"
+#include "slam_test_data.h"
+
+namespace df {
+namespace {
+
+struct SystemRun {
+  std::unique_ptr<Sequence> seq;
+  std::unique_ptr<FramePipeline> pipeline;
+  std::unique_ptr<System> system;
+  RunReport report;
+};
+
+SystemRun run_system(const std::string& folder, const SystemConfig& config, RunMode mode = RunMode::kOffline,
+               int max_frames = 0) {
+  SystemRun r;
+  r.seq = open_sequence(folder, IoOptions());
+  r.system = std::make_unique<System>(config, test::shipped_network(), mode);
+  r.pipeline = std::make_unique<FramePipeline>(r.seq->calibration().colour, r.system->camera(),
+                                               r.system->frame_levels());
+  RunSettings s;
+  s.max_frames = max_frames;
+  r.report = run_sequence(*r.seq, *r.pipeline, *r.system, s);
+  return r;
+}
+
+constexpr int kFrames = 90;
+
+TEST(System, TracksAGeneratedLoopWithBoundedError) {
+  const std::string seq = test::generated_sequence("office", "loop", kFrames, 11);
+  SystemRun r = run_system(seq, test::test_config());
+  EXPECT_EQ(r.report.processed, kFrames);
+  EXPECT_EQ(r.system->lost(), 0);
+  const auto kfs = r.system->keyframes();
+  EXPECT_GE(kfs.size(), 3u);
+  const MapperStats& m = r.system->mapper_stats();
+  EXPECT_GT(m.one_way_frames, 0);
+  EXPECT_EQ(m.marginalised, m.one_way_frames);  // every one-way frame is gone after finish()
+  EXPECT_FALSE(m.failed);
+  const RunEvaluation ev = evaluate_run(*r.seq, *r.pipeline, *r.system, EvalOptions());
+  EXPECT_EQ(ev.ate_pairs, kFrames);
+  EXPECT_GT(ev.path_length_m, 0.3);
+  // Bounded: a few percent of the path (the note reports the real numbers on longer sequences).
+  EXPECT_LT(ev.ate_sim3_rmse_m, 0.05 * ev.path_length_m);
+  ASSERT_TRUE(ev.depth_absrel.has_value());
+  EXPECT_LT(*ev.depth_absrel, 0.5);
+}
+
+TEST(System, OfflineModeIsDeterministic) {
+  const std::string seq = test::generated_sequence("office", "loop", kFrames, 11);
+  SystemRun a = run_system(seq, test::test_config(), RunMode::kOffline, 40);
+  SystemRun b = run_system(seq, test::test_config(), RunMode::kOffline, 40);
+  const Trajectory ta = a.system->trajectory(), tb = b.system->trajectory();
+  ASSERT_EQ(ta.size(), tb.size());
+  for (std::size_t i = 0; i < ta.size(); ++i) {
+    EXPECT_EQ(ta[i].timestamp, tb[i].timestamp);
+    EXPECT_EQ((ta[i].T_wc.translation() - tb[i].T_wc.translation()).norm(), 0.0) << i;
+  }
+  EXPECT_EQ(a.system->keyframes().size(), b.system->keyframes().size());
+}
+
+TEST(System, RealtimeModeMapsOnItsOwnThread) {
+  const std::string seq = test::generated_sequence("office", "loop", kFrames, 11);
+  SystemRun r = run_system(seq, test::test_config(), RunMode::kRealtime, 60);
+  EXPECT_EQ(r.report.processed, 60);
+  EXPECT_GE(r.system->keyframes().size(), 2u);
+  EXPECT_GT(r.system->mapper_stats().steps, 0);
+  const RunEvaluation ev = evaluate_run(*r.seq, *r.pipeline, *r.system, EvalOptions());
+  EXPECT_LT(ev.ate_sim3_rmse_m, 0.1 * ev.path_length_m);
+}
+
+TEST(System, OutputsAreReadableByIo) {
+  const std::string seq = test::generated_sequence("office", "loop", kFrames, 11);
+  SystemRun r = run_system(seq, test::test_config(), RunMode::kOffline, 30);
+  const std::optional<RunEvaluation> ev = evaluate_run(*r.seq, *r.pipeline, *r.system, EvalOptions());
+  test::TempDir out;
+  const nlohmann::json summary = run_summary(*r.system, r.report, ev);
+  write_run_outputs(out.str(), *r.system, summary, OutputOptions());
+  const Trajectory t = read_tum_trajectory(out / "trajectory.txt");
+  EXPECT_EQ(int(t.size()), 30);
+  const Trajectory k = read_tum_trajectory(out / "keyframes.txt");
+  EXPECT_EQ(k.size(), r.system->keyframes().size());
+  const PointCloud cloud = read_ply(out / "map.ply");
+  EXPECT_GT(cloud.size(), 1000u);
+  EXPECT_EQ(cloud.confidence.size(), cloud.size());
+  EXPECT_EQ(cloud.colours.size(), cloud.size());
+  const ImageF depth = read_depth_png(out / "keyframes/000000_depth.png", 1000.0);
+  const ImageF sigma = read_depth_png(out / "keyframes/000000_sigma.png", 1000.0);
+  EXPECT_EQ(depth.width(), 256);
+  EXPECT_EQ(sigma.height(), 192);
+  int valid = 0, with_sigma = 0;
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    valid += depth.data()[i] > 0;
+    with_sigma += sigma.data()[i] > 0;
+  }
+  EXPECT_GT(valid, int(depth.size() / 2));
+  EXPECT_GT(with_sigma, int(depth.size() / 2));
+  EXPECT_EQ(read_colour_image(out / "keyframes/000000_rgb.png").width(), 256);
+  const nlohmann::json j = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_EQ(j["frames"], 30);
+  for (const char* key : {"keyframes", "one_way_frames", "lost", "relocalised", "dropped", "loops_local", "wall_s", "fps"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* stage : {"rectify", "track", "network", "mapping", "features"})
+    EXPECT_TRUE(j["timing_ms"].contains(stage)) << stage;
+  for (const char* key : {"ate_sim3_rmse_m", "ate_scale", "ate_pairs", "rpe_trans_rmse_m", "rpe_rot_rmse_deg",
+                          "depth_absrel", "depth_pc110"})
+    EXPECT_TRUE(j["eval"].contains(key)) << key;
+}
+
+/// Feeds frames [0, n) of `seq` with `transform` deciding what each frame becomes (nullopt: as read).
+template <typename Transform>
+std::unique_ptr<System> feed(const Sequence& seq, int n, Transform transform, FramePipeline** pipeline_out = nullptr) {
+  auto system = std::make_unique<System>(test::test_config(), test::shipped_network(), RunMode::kOffline);
+  static std::unique_ptr<FramePipeline> pipeline;
+  pipeline = std::make_unique<FramePipeline>(seq.calibration().colour, system->camera(), system->frame_levels());
+  for (int i = 0; i < n; ++i) {
+    const std::optional<std::pair<int, ImageRgb8>> f = transform(i);
+    const int index = f ? f->first : i;
+    const Frame frame = seq.load(std::size_t(index));
+    system->add_frame(pipeline->process(i, frame.timestamp + (f ? 0.0 : 0.0), f ? f->second : frame.colour, "test"));
+  }
+  system->finish();
+  return system;
+}
+
+TEST(System, BlackFramesAreLostAndTrackingRecovers) {
+  const auto seq = open_sequence(test::generated_sequence("office", "loop", kFrames, 11), IoOptions());
+  const ImageRgb8 black(320, 240, Rgb8{0, 0, 0});
+  const ImageRgb8 white(320, 240, Rgb8{255, 255, 255});
+  auto system = feed(*seq, 40, [&](int i) -> std::optional<std::pair<int, ImageRgb8>> {
+    if (i >= 15 && i < 18) return std::make_pair(i, black);
+    if (i == 18) return std::make_pair(i, white);
+    return std::nullopt;
+  });
+  const auto& rec = system->records();
+  for (int i = 15; i <= 18; ++i) {
+    EXPECT_TRUE(rec[i].lost) << i;
+    EXPECT_TRUE(rec[i].textureless) << i;
+  }
+  for (int i = 19; i < 40; ++i) EXPECT_FALSE(rec[i].lost) << i;
+  EXPECT_EQ(system->lost(), 4);
+  EXPECT_EQ(int(system->trajectory().size()), 36);  // lost frames have no pose
+}
+
+TEST(System, AJumpBackIsRelocalised) {
+  const auto seq = open_sequence(test::generated_sequence("office", "loop", kFrames, 11), IoOptions());
+  // Frames 0..44, then a cut back to frame 2 and on from there.
+  auto system = feed(*seq, 55, [&](int i) -> std::optional<std::pair<int, ImageRgb8>> {
+    if (i < 45) return std::nullopt;
+    const int j = 2 + (i - 45);
+    return std::make_pair(j, seq->load(std::size_t(j)).colour);
+  });
+  const auto& rec = system->records();
+  int recovered_by = -1;
+  for (int i = 45; i < 55; ++i)
+    if (!rec[i].lost) {
+      recovered_by = i;
+      break;
+    }
+  ASSERT_GE(recovered_by, 45);
+  EXPECT_LE(recovered_by, 50);
+  // After the cut the poses are those of frames 2.. again: near the start of the trajectory.
+  const Trajectory t = system->trajectory();
+  const SE3d first = t.front().T_wc;
+  const SE3d& last = t.back().T_wc;
+  const SE3d truth_rel = seq->info(0).T_wc->inverse() * *seq->info(2 + 54 - 45).T_wc;
+  (void)truth_rel;
+  EXPECT_LT((first.inverse() * last).translation().norm(), 0.5);
+}
+
+}  // namespace
+}  // namespace df
