@@ -22,6 +22,7 @@ void register_track_command(CLI::App& root, Context& ctx);   // cmd_track.cpp
 void register_synth_command(CLI::App& root, Context& ctx);   // cmd_synth.cpp
 void register_net_commands(CLI::App& root, Context& ctx);    // cmd_net.cpp: train, net predict, net eval
 void register_sfm_command(CLI::App& root, Context& ctx);     // cmd_sfm.cpp
+void register_place_commands(CLI::App& root, Context& ctx);  // cmd_place.cpp: vocab, place-eval
 /// The `dfslam sfm` table for `dataset` (default model and options of ctx) into `out`, and as JSON
 /// into `json` (replaced) when not empty; for the demo.
 void run_sfm_table(Context& ctx, const std::string& dataset, int keyframes, int stride, const std::string& json,

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   app::register_synth_command(app, ctx);
   app::register_net_commands(app, ctx);
   app::register_sfm_command(app, ctx);
+  app::register_place_commands(app, ctx);
 
   try {
     app.parse(argc, argv);
