@@ -67,7 +67,8 @@ void vocab_command(Context& ctx, const VocabArgs& a, PlaceOptions place) {
     FrameFeatures f = detector.detect(gray);
     descriptors += f.size();
     images.push_back(std::move(f.descriptors));
-    if (!a.quiet) std::fprintf(stderr, "\rvocab: %zu images, %ld descriptors", images.size(), descriptors);
+    if (!a.quiet && images.size() % 10 == 0)
+      std::fprintf(stderr, "\rvocab: %zu images, %ld descriptors", images.size(), descriptors);
   };
   for (const std::string& in : a.inputs) {
     if (is_image_file(in)) {
@@ -102,7 +103,7 @@ void vocab_command(Context& ctx, const VocabArgs& a, PlaceOptions place) {
 // dfslam place-eval
 
 struct EvalArgs {
-  std::vector<std::string> datasets, vocabularies;
+  std::vector<std::string> datasets, vocabularies, distractors;
   std::string plot, json, title = "place recognition";
   int stride = 5, min_gap = 10;
   bool force = false;
@@ -148,9 +149,12 @@ struct VocabularyResult {
   int max_keyframes = 0;
 };
 
-void evaluate(const Keyframes& k, const std::shared_ptr<const Vocabulary>& v, const PlaceOptions& place, int min_gap,
-              VocabularyResult& r) {
+/// Each keyframe of `k` in turn queries the database of the earlier ones outside the active
+/// window (and the distractors, ids < 0, never the same place), then joins it.
+void evaluate(const Keyframes& k, const std::vector<FrameFeatures>& distractors,
+              const std::shared_ptr<const Vocabulary>& v, const PlaceOptions& place, int min_gap, VocabularyResult& r) {
   KeyframeDatabase db(v, place.database);
+  for (std::size_t d = 0; d < distractors.size(); ++d) db.add(-1 - static_cast<int>(d), distractors[d]);
   for (int q = 0; q < static_cast<int>(k.features.size()); ++q) {
     bool positive = false;
     for (int j = 0; j + min_gap <= q; ++j) positive = positive || k.same[static_cast<std::size_t>(q)][static_cast<std::size_t>(j)];
@@ -161,7 +165,8 @@ void evaluate(const Keyframes& k, const std::shared_ptr<const Vocabulary>& v, co
       const auto c = db.query(k.features[static_cast<std::size_t>(q)], 1, KeyframeDatabase::exclude_near(q, min_gap));
       r.query_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (!c.empty())
-        r.outcomes.push_back({c[0].score, k.same[static_cast<std::size_t>(q)][static_cast<std::size_t>(c[0].keyframe_id)] != 0});
+        r.outcomes.push_back({c[0].score, c[0].keyframe_id >= 0 &&
+                                              k.same[static_cast<std::size_t>(q)][static_cast<std::size_t>(c[0].keyframe_id)] != 0});
     }
     db.add(q, k.features[static_cast<std::size_t>(q)]);
   }
@@ -179,6 +184,16 @@ void place_eval_command(Context& ctx, const EvalArgs& a, const PlaceOptions& pla
   std::vector<VocabularyResult> results(vocabularies.size());
   for (std::size_t i = 0; i < vocabularies.size(); ++i)
     results[i].label = std::filesystem::path(vocab_paths[i]).filename().string() + " (" + to_string(vocabularies[i]->kind()) + ")";
+  std::vector<FrameFeatures> distractors;
+  for (const std::string& d : a.distractors) {
+    const auto seq = open_sequence(d, ctx.config.io);
+    if (!seq->is_indexed()) throw InputError(d, "distractors must be a dataset, not a live stream");
+    const CameraModel& colour = seq->calibration().colour;
+    const Rectifier rect(colour, fit_target_camera(colour, ctx.config.camera.width, ctx.config.camera.height));
+    for (std::size_t i = 0; i < seq->size(); i += static_cast<std::size_t>(a.stride))
+      distractors.push_back(detector.detect(rect.rectify(to_gray_float(seq->load(i).colour))));
+  }
+  if (!distractors.empty()) std::fprintf(stderr, "%zu distractor keyframes\n", distractors.size());
   nlohmann::json datasets = nlohmann::json::array();
   for (const std::string& d : a.datasets) {
     const Keyframes k = load_keyframes(ctx, d, a.stride, detector, place.same_place);
@@ -187,7 +202,7 @@ void place_eval_command(Context& ctx, const EvalArgs& a, const PlaceOptions& pla
       for (char s : row) pairs += s;
     std::fprintf(stderr, "%s: %zu keyframes, %d same-place pairs\n", d.c_str(), k.features.size(), pairs);
     datasets.push_back({{"path", d}, {"keyframes", k.features.size()}, {"same_place_pairs", pairs}});
-    for (std::size_t i = 0; i < vocabularies.size(); ++i) evaluate(k, vocabularies[i], place, a.min_gap, results[i]);
+    for (std::size_t i = 0; i < vocabularies.size(); ++i) evaluate(k, distractors, vocabularies[i], place, a.min_gap, results[i]);
   }
   std::printf("| vocabulary | queries | with a true place | recall @ P=1 | recall @ P>=0.9 | best-candidate precision | AP | query [ms] |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
@@ -212,7 +227,8 @@ void place_eval_command(Context& ctx, const EvalArgs& a, const PlaceOptions& pla
   const Overwrite ow = a.force ? Overwrite::kYes : Overwrite::kNo;
   if (!a.plot.empty()) write_file_atomic(a.plot, render_precision_recall_png(curves, a.title), ow);
   if (!a.json.empty()) {
-    const nlohmann::json j{{"datasets", datasets}, {"stride", a.stride}, {"min_gap", a.min_gap}, {"runs", runs}};
+    const nlohmann::json j{{"datasets", datasets}, {"distractors", a.distractors}, {"distractor_keyframes", distractors.size()},
+                           {"stride", a.stride}, {"min_gap", a.min_gap}, {"runs", runs}};
     write_file_atomic(a.json, j.dump(2) + "\n", ow);
   }
 }
@@ -247,6 +263,8 @@ void register_place_commands(CLI::App& root, Context& ctx) {
   e->add_option("DATASETS", ea->datasets, "sequences with depth and ground truth (dfslam synth --motion loop, TUM, ...)")
       ->required();
   e->add_option("--vocab", ea->vocabularies, "vocabulary files to compare (default: the shipped models/vocabulary.bin)");
+  e->add_option("--distractors", ea->distractors,
+                "datasets of other places whose keyframes (every --stride-th frame) join every database first");
   e->add_option("--stride", ea->stride, "frames (with depth and ground truth) between keyframes")
       ->check(CLI::PositiveNumber)->capture_default_str();
   e->add_option("--min-gap", ea->min_gap, "queries skip the last N keyframes (the active window)")
