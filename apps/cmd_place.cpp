@@ -106,7 +106,7 @@ struct EvalArgs {
   std::vector<std::string> datasets, vocabularies, distractors;
   std::string plot, json, title = "place recognition";
   int stride = 5, min_gap = 10;
-  bool force = false;
+  bool force = false, normalise = false;
 };
 
 struct Keyframes {
@@ -151,8 +151,11 @@ struct VocabularyResult {
 
 /// Each keyframe of `k` in turn queries the database of the earlier ones outside the active
 /// window (and the distractors, ids < 0, never the same place), then joins it.
+/// With `normalise`, scores are divided by the query's score against the previous keyframe (DBoW2's
+/// normalised similarity), which makes one threshold fit scenes of more and less texture.
 void evaluate(const Keyframes& k, const std::vector<FrameFeatures>& distractors,
-              const std::shared_ptr<const Vocabulary>& v, const PlaceOptions& place, int min_gap, VocabularyResult& r) {
+              const std::shared_ptr<const Vocabulary>& v, const PlaceOptions& place, int min_gap, bool normalise,
+              VocabularyResult& r) {
   KeyframeDatabase db(v, place.database);
   for (std::size_t d = 0; d < distractors.size(); ++d) db.add(-1 - static_cast<int>(d), distractors[d]);
   for (int q = 0; q < static_cast<int>(k.features.size()); ++q) {
@@ -162,10 +165,12 @@ void evaluate(const Keyframes& k, const std::vector<FrameFeatures>& distractors,
       ++r.queries;
       r.positives += positive;
       const auto t0 = std::chrono::steady_clock::now();
-      const auto c = db.query(k.features[static_cast<std::size_t>(q)], 1, KeyframeDatabase::exclude_near(q, min_gap));
+      const ImageWords words = db.transform(k.features[static_cast<std::size_t>(q)].descriptors);
+      const auto c = db.query(words, 1, KeyframeDatabase::exclude_near(q, min_gap));
       r.query_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double ref = normalise ? l1_score(words.bow, db.words(q - 1).bow) : 1.0;
       if (!c.empty())
-        r.outcomes.push_back({c[0].score, c[0].keyframe_id >= 0 &&
+        r.outcomes.push_back({ref > 0 ? c[0].score / ref : 0.0, c[0].keyframe_id >= 0 &&
                                               k.same[static_cast<std::size_t>(q)][static_cast<std::size_t>(c[0].keyframe_id)] != 0});
     }
     db.add(q, k.features[static_cast<std::size_t>(q)]);
@@ -202,33 +207,35 @@ void place_eval_command(Context& ctx, const EvalArgs& a, const PlaceOptions& pla
       for (char s : row) pairs += s;
     std::fprintf(stderr, "%s: %zu keyframes, %d same-place pairs\n", d.c_str(), k.features.size(), pairs);
     datasets.push_back({{"path", d}, {"keyframes", k.features.size()}, {"same_place_pairs", pairs}});
-    for (std::size_t i = 0; i < vocabularies.size(); ++i) evaluate(k, distractors, vocabularies[i], place, a.min_gap, results[i]);
+    for (std::size_t i = 0; i < vocabularies.size(); ++i) evaluate(k, distractors, vocabularies[i], place, a.min_gap, a.normalise, results[i]);
   }
-  std::printf("| vocabulary | queries | with a true place | recall @ P=1 | recall @ P>=0.9 | best-candidate precision | AP | query [ms] |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| vocabulary | queries | with a true place | recall @ P=1 | recall @ P>=0.9 | top-1 recall | top-1 precision | AP | query [ms] |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   std::vector<PrCurve> curves;
   nlohmann::json runs = nlohmann::json::array();
   for (std::size_t i = 0; i < results.size(); ++i) {
     const VocabularyResult& r = results[i];
     const std::vector<PrPoint> curve = precision_recall_curve(r.outcomes, r.positives);
-    const double p_all = curve.empty() ? 0 : curve.back().precision;
+    // Accepting every best candidate: the share of the queries with a true place that find one
+    // first, and the share of all best candidates that are right.
+    const double p_all = curve.empty() ? 0 : curve.back().precision, r_all = curve.empty() ? 0 : curve.back().recall;
     const double ms = r.queries > 0 ? 1e3 * r.query_seconds / r.queries : 0;
     const double r1 = recall_at_precision(curve, 1.0), r09 = recall_at_precision(curve, 0.9), ap = average_precision(curve);
-    std::printf("| %s | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f |\n", r.label.c_str(), r.queries, r.positives, r1, r09,
-                p_all, ap, ms);
+    std::printf("| %s | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n", r.label.c_str(), r.queries, r.positives, r1,
+                r09, r_all, p_all, ap, ms);
     curves.push_back({r.label, curve});
     nlohmann::json pts = nlohmann::json::array();
     for (const PrPoint& p : curve) pts.push_back({p.threshold, p.precision, p.recall});
     runs.push_back({{"vocabulary", vocab_paths[i]}, {"description", vocabularies[i]->description()},
                     {"queries", r.queries}, {"positives", r.positives}, {"recall_at_precision_1", r1},
-                    {"recall_at_precision_0.9", r09}, {"average_precision", ap}, {"query_ms", ms},
+                    {"recall_at_precision_0.9", r09}, {"top1_recall", r_all}, {"top1_precision", p_all}, {"average_precision", ap}, {"query_ms", ms},
                     {"curve_threshold_precision_recall", pts}});
   }
   const Overwrite ow = a.force ? Overwrite::kYes : Overwrite::kNo;
   if (!a.plot.empty()) write_file_atomic(a.plot, render_precision_recall_png(curves, a.title), ow);
   if (!a.json.empty()) {
     const nlohmann::json j{{"datasets", datasets}, {"distractors", a.distractors}, {"distractor_keyframes", distractors.size()},
-                           {"stride", a.stride}, {"min_gap", a.min_gap}, {"runs", runs}};
+                           {"stride", a.stride}, {"min_gap", a.min_gap}, {"normalised", a.normalise}, {"runs", runs}};
     write_file_atomic(a.json, j.dump(2) + "\n", ow);
   }
 }
@@ -274,6 +281,7 @@ void register_place_commands(CLI::App& root, Context& ctx) {
   e->add_option("--plot", ea->plot, "write the precision-recall curves here (PNG)");
   e->add_option("--title", ea->title, "the plot's title")->capture_default_str();
   e->add_option("--json", ea->json, "write the results as JSON here");
+  e->add_flag("--normalise", ea->normalise, "score relative to the query's score against the previous keyframe (DBoW2)");
   e->add_flag("--force", ea->force, "replace existing --plot / --json files");
   e->callback([&ctx, ea, place] { place_eval_command(ctx, *ea, *place); });
 }

@@ -1,6 +1,6 @@
 // Place recognition query time per keyframe (DESIGN.md section 7) at 100 and 1,000 keyframes in
-// the database, with the vocabulary tree (branching 10, depth 4: the shipped shape) and with hash
-// words (4 tables of 10 bits). The benchmark links df::place alone, so its images are synthetic:
+// the database, with the vocabulary tree (branching 10, depth 3: the shipped shape; and depth 4)
+// and with hash words (4 tables of 10 bits). The benchmark links df::place alone, so its images are synthetic:
 // each keyframe holds 300 BRISK-sized descriptors, noisy copies (20 of 512 bits flipped) of
 // "landmark" descriptors of a 30,000-landmark world, consecutive keyframes sharing most landmarks as
 // a camera moving through a scene does; the query is a new noisy view of one keyframe's landmarks.
@@ -55,12 +55,21 @@ World& world() {
   return w;
 }
 
-std::shared_ptr<const Vocabulary> tree() {
-  static const std::shared_ptr<const Vocabulary> v = [] {
-    std::vector<Descriptors> training;
-    for (int i = 0; i < 200; ++i) training.push_back(world().view(i * 5));
-    return std::make_shared<VocabularyTree>(VocabularyTree::train(training, VocabularyTreeOptions()));
-  }();
+std::shared_ptr<const Vocabulary> train_tree(int depth) {
+  std::vector<Descriptors> training;
+  for (int i = 0; i < 200; ++i) training.push_back(world().view(i * 5));
+  VocabularyTreeOptions o;
+  o.depth = depth;
+  return std::make_shared<VocabularyTree>(VocabularyTree::train(training, o));
+}
+
+std::shared_ptr<const Vocabulary> tree() {  // the default shape: 10^3 words
+  static const std::shared_ptr<const Vocabulary> v = train_tree(VocabularyTreeOptions().depth);
+  return v;
+}
+
+std::shared_ptr<const Vocabulary> tree4() {  // 10^4 words
+  static const std::shared_ptr<const Vocabulary> v = train_tree(4);
   return v;
 }
 
@@ -91,8 +100,10 @@ void run_query(benchmark::State& state, const std::shared_ptr<const Vocabulary>&
 }
 
 void BM_QueryTree(benchmark::State& state) { run_query(state, tree()); }
+void BM_QueryTreeDepth4(benchmark::State& state) { run_query(state, tree4()); }
 void BM_QueryHash(benchmark::State& state) { run_query(state, hash()); }
 BENCHMARK(BM_QueryTree)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_QueryTreeDepth4)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QueryHash)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 /// Words of one 300-feature image (part of every query and add).

@@ -10,11 +10,12 @@ namespace df {
 
 /// Training of the vocabulary tree (hierarchical k-majority over binary descriptors).
 struct VocabularyTreeOptions {
-  /// Children per node. 10 × depth 4 gives up to 10^4 words, trainable from ~10^5 descriptors in
-  /// seconds and stored in ~0.8 MB.
+  /// Children per node.
   int branching = 10;
-  /// Levels below the root; the leaves are the words.
-  int depth = 4;
+  /// Levels below the root; the leaves are the words. 3 (10^3 words): trained on the ~110,000
+  /// descriptors of the shipped training scenes it recalled more on generated room loops than depth
+  /// 4 (10^4 words, ~11 descriptors a word) and queried as fast (docs/place.md).
+  int depth = 3;
   /// Most k-majority iterations per node (it also stops when no assignment changes).
   int iterations = 10;
   /// Seed of the k-means++ style seeding; the same seed and descriptors give the same tree.
