@@ -1,6 +1,6 @@
 // Place recognition query time per keyframe (DESIGN.md section 7) at 100 and 1,000 keyframes in
 // the database, with the vocabulary tree (branching 10, depth 3: the shipped shape; and depth 4)
-// and with hash words (4 tables of 10 bits). The benchmark links df::place alone, so its images are synthetic:
+// and with hash words (the default 2 tables of 14 bits). The benchmark links df::place alone, so its images are synthetic:
 // each keyframe holds 300 BRISK-sized descriptors, noisy copies (20 of 512 bits flipped) of
 // "landmark" descriptors of a 30,000-landmark world, consecutive keyframes sharing most landmarks as
 // a camera moving through a scene does; the query is a new noisy view of one keyframe's landmarks.

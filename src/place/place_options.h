@@ -33,10 +33,13 @@ struct VocabularyTreeOptions {
 /// bits of the descriptor; a feature gives one word per table (tables × 2^bits words in all).
 struct HashVocabularyOptions {
   /// Bits read per table. Two descriptors of the same corner (40–70 of 512 bits apart) share a
-  /// table's word with probability ~(1 − d/512)^bits: 0.3–0.45 at 10 bits.
-  int bits = 10;
-  /// Hash tables; more raise the chance that a true match shares at least one word.
-  int tables = 4;
+  /// table's word with probability ~(1 − d/512)^bits: 0.1–0.3 at 14 bits, so long words need
+  /// several tables; but each table adds an inverted list per feature to every query. 14 bits × 2
+  /// tables queried as fast as the shipped tree at 2,400 keyframes and recalled as much on the
+  /// generated room loops; 10 × 4 and 12 × 4 were 2–3× slower (docs/place.md).
+  int bits = 14;
+  /// Hash tables: words per feature.
+  int tables = 2;
   /// Seed of the bit selection.
   int seed = 1;
 

@@ -163,3 +163,16 @@ TEST(VocabularyTree, CorruptFilesAreRefusedWithTheirReason) {
 
 }  // namespace
 }  // namespace df
+
+namespace df {
+namespace {
+
+TEST(VocabularyTree, ShippedVocabularyLoads) {
+  const auto v = load_vocabulary(default_vocabulary_path());
+  EXPECT_EQ(v->kind(), VocabularyKind::kTree);
+  EXPECT_EQ(v->size(), 1000) << v->description();
+  EXPECT_EQ(v->descriptor_bytes(), 64);
+}
+
+}  // namespace
+}  // namespace df
