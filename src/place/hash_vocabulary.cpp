@@ -96,6 +96,12 @@ HashVocabulary HashVocabulary::from_file_bytes(std::string_view bytes, const std
   if (tables < 1 || tables > 64) r.fail("tables " + std::to_string(tables) + " out of 1..64");
   if (descriptor_bytes < 1 || descriptor_bytes > 1024 || 8 * descriptor_bytes < bits)
     r.fail("descriptor size " + std::to_string(descriptor_bytes));
+  // Check the size before allocating: a few bytes must not be able to ask for gigabytes.
+  const std::size_t needed = 12 + 4 * static_cast<std::size_t>(bits) * static_cast<std::size_t>(tables) +
+                             4 * (static_cast<std::size_t>(tables) << bits);
+  if (r.remaining() < needed)
+    r.fail("truncated payload: " + std::to_string(tables) + " tables of " + std::to_string(bits) + " bits need " +
+           std::to_string(needed) + " more bytes, " + std::to_string(r.remaining()) + " present");
   HashVocabulary v(bits, tables, descriptor_bytes);
   v.seed_ = r.u64("seed");
   v.training_images_ = static_cast<int>(r.u32("training image count"));

@@ -118,7 +118,11 @@ TEST(HashVocabulary, CorruptFilesAreRefusedWithTheirReason) {
   big[24] = 0;
   big[25] = 2;  // position 512: outside the descriptor
   test::expect_refused(load(repack(big)), file, "bit position 512");
-  test::expect_refused(load(repack(payload.substr(0, 30))), file, "truncated payload reading bit positions");
+  test::expect_refused(load(repack(payload.substr(0, 30))), file, "truncated payload: 2 tables of 6 bits need");
+  std::string huge = payload.substr(0, 40);
+  huge[0] = 20;  // 20 bits × 64 tables would be 256 MB of idf: refused before allocating
+  huge[4] = 64;
+  test::expect_refused(load(repack(huge)), file, "64 tables of 20 bits need");
   test::expect_refused(load(repack(payload + "x")), file, "unread bytes");
   std::string neg = payload;
   neg[neg.size() - 1] = static_cast<char>(0xbf);  // last idf: a negative float
