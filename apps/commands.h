@@ -23,5 +23,6 @@ void register_synth_command(CLI::App& root, Context& ctx);   // cmd_synth.cpp
 void register_net_commands(CLI::App& root, Context& ctx);    // cmd_net.cpp: train, net predict, net eval
 void register_sfm_command(CLI::App& root, Context& ctx);     // cmd_sfm.cpp
 void register_run_command(CLI::App& root, Context& ctx);     // cmd_run.cpp
+void register_place_commands(CLI::App& root, Context& ctx);  // cmd_place.cpp: vocab, place-eval
 
 }  // namespace df::app
