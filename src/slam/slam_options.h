@@ -81,12 +81,20 @@ struct FrontEndOptions {
   /// Lost test against a wrong convergence: a frame whose velocity jumps past this multiple of
   /// the previous one (and past max_rotation_step_deg) is re-tracked from the other starts.
   double max_rotation_step_deg = 12;
+  int relocalisation_candidates = 3;  ///< keyframes whose coarse alignment is refined when relocalising
+  /// A relocalised pose needs this inlier ratio at full resolution (stricter than tracking's
+  /// lost test: a wrong relocalisation puts the rest of the run in the wrong place).
+  double relocalisation_min_inlier_ratio = 0.6;
   void visit(OptionsVisitor& v) {
     v.field("motion_model", motion_model, "start tracking from the constant-velocity prediction");
     v.field("rotation_hypothesis_deg", rotation_hypothesis_deg,
             "rotation hypotheses tried when tracking is lost [deg]; 0: none");
     v.field("max_rotation_step_deg", max_rotation_step_deg,
             "a tracked rotation step above this [deg] is checked against the other starts");
+    v.field("relocalisation_candidates", relocalisation_candidates,
+            "keyframes whose coarse relocalisation is refined at full resolution");
+    v.field("relocalisation_min_inlier_ratio", relocalisation_min_inlier_ratio,
+            "inlier ratio a relocalised pose needs at full resolution");
   }
 };
 

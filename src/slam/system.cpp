@@ -10,7 +10,6 @@
 #include "net/depth_net.h"
 #include "slam/graph_builder.h"
 #include "slam/sfm_experiment.h"
-#include "track/relocaliser.h"
 
 namespace df {
 namespace {
@@ -177,20 +176,33 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
     }
   }
   if (best.lost) {
-    // Relocalisation against every keyframe at low resolution, then refined at full resolution.
+    // Relocalisation: the frame aligned at low resolution against every keyframe from that
+    // keyframe's pose; the few best by error are refined at full resolution and the best refined
+    // alignment wins (the coarse error alone picks wrong keyframes too often after a jump).
     std::vector<std::shared_ptr<const TrackingSnapshot>> snaps;
     for (const auto& kf : keyframes()) snaps.push_back(kf->snapshot());
-    std::vector<const TrackingProblem*> problems;
-    for (const auto& s : snaps) problems.push_back(s->problem.get());
-    const RelocalisationResult reloc = relocalise(tracker_, problems, frame.pyramid);
-    if (reloc.keyframe >= 0) {
-      const TrackResult refined = tracker_.track(*problems[reloc.keyframe], frame.pyramid, reloc.track.T_wc);
-      if (!refined.lost) {
-        best = refined;
-        snap = snaps[reloc.keyframe];
-        r.relocalised = true;
-        r.keyframe = reloc.keyframe;
-      }
+    struct Candidate {
+      int keyframe;
+      TrackResult coarse;
+    };
+    std::vector<Candidate> candidates;
+    for (int i = 0; i < int(snaps.size()); ++i) {
+      const TrackingProblem& p = *snaps[i]->problem;
+      const int level = std::min(config_.tracker.relocalisation_level, p.num_levels() - 1);
+      const TrackResult c = tracker_.track(p, frame.pyramid, snaps[i]->T_wk, level);
+      if (!c.lost) candidates.push_back({i, c});
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& a, const Candidate& b) { return a.coarse.error < b.coarse.error; });
+    if (int(candidates.size()) > fe.relocalisation_candidates) candidates.resize(fe.relocalisation_candidates);
+    for (const Candidate& c : candidates) {
+      const TrackResult refined = tracker_.track(*snaps[c.keyframe]->problem, frame.pyramid, c.coarse.T_wc);
+      if (refined.lost || refined.inlier_ratio < fe.relocalisation_min_inlier_ratio) continue;
+      if (!best.lost && refined.error >= best.error) continue;
+      best = refined;
+      snap = snaps[c.keyframe];
+      r.relocalised = true;
+      r.keyframe = c.keyframe;
     }
   } else {
     r.keyframe = k;

@@ -23,10 +23,12 @@ inline const net::DepthNet& shipped_network() {
 }
 
 /// A generated sequence at 320×240 (the network camera's field of view), cached per process.
-inline std::string generated_sequence(const std::string& scene, const std::string& motion, int frames, int seed) {
+inline std::string generated_sequence(const std::string& scene, const std::string& motion, int frames, int seed,
+                                      double speed = 1.0) {
   static TempDir dir;
   static std::map<std::string, std::string> made;
-  const std::string name = scene + "_" + motion + "_" + std::to_string(frames) + "_" + std::to_string(seed);
+  const std::string name = scene + "_" + motion + "_" + std::to_string(frames) + "_" + std::to_string(seed) + "_" +
+                           std::to_string(int(100 * speed));
   auto it = made.find(name);
   if (it != made.end()) return it->second;
   synth::SequenceSpec spec;
@@ -37,6 +39,7 @@ inline std::string generated_sequence(const std::string& scene, const std::strin
   spec.size = "320x240";
   synth::SynthOptions o;
   o.render.threads = 2;
+  o.trajectory.speed = speed;
   const std::string folder = dir / name;
   synth::generate_sequence(spec, o, folder, false);
   return made[name] = folder;

@@ -3,6 +3,8 @@
 // deterministic offline, writes outputs io reads back, and recovers from black frames and jumps.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "eval/ate.h"
@@ -122,20 +124,48 @@ TEST(System, OutputsAreReadableByIo) {
     EXPECT_TRUE(j["eval"].contains(key)) << key;
 }
 
-/// Feeds frames [0, n) of `seq` with `transform` deciding what each frame becomes (nullopt: as read).
+/// Feeds n frames through an offline system; `transform(i)` decides what the i-th frame is: nullopt
+/// for frame i of `seq` as read, or (index of the frame whose timestamp it takes, image).
 template <typename Transform>
-std::unique_ptr<System> feed(const Sequence& seq, int n, Transform transform, FramePipeline** pipeline_out = nullptr) {
+std::unique_ptr<System> feed(const Sequence& seq, int n, Transform transform) {
   auto system = std::make_unique<System>(test::test_config(), test::shipped_network(), RunMode::kOffline);
-  static std::unique_ptr<FramePipeline> pipeline;
-  pipeline = std::make_unique<FramePipeline>(seq.calibration().colour, system->camera(), system->frame_levels());
+  const FramePipeline pipeline(seq.calibration().colour, system->camera(), system->frame_levels());
   for (int i = 0; i < n; ++i) {
     const std::optional<std::pair<int, ImageRgb8>> f = transform(i);
-    const int index = f ? f->first : i;
-    const Frame frame = seq.load(std::size_t(index));
-    system->add_frame(pipeline->process(i, frame.timestamp + (f ? 0.0 : 0.0), f ? f->second : frame.colour, "test"));
+    const Frame frame = seq.load(std::size_t(f ? f->first : i));
+    system->add_frame(pipeline.process(i, 0.1 * i, f ? f->second : frame.colour, "test"));
   }
   system->finish();
   return system;
+}
+
+TEST(System, StartsAndHoldsStillWhenTheCameraDoesNotMove) {
+  // A robot at rest: the same view over and over. One-frame initialisation starts at once, and the
+  // pose must not drift.
+  const auto seq = open_sequence(test::generated_sequence("office", "loop", kFrames, 11), IoOptions());
+  const ImageRgb8 still = seq->load(5).colour;
+  auto system = feed(*seq, 40, [&](int i) -> std::optional<std::pair<int, ImageRgb8>> { return std::make_pair(i, still); });
+  EXPECT_EQ(system->lost(), 0);
+  EXPECT_EQ(system->keyframes().size(), 1u);
+  const Trajectory t = system->trajectory();
+  ASSERT_EQ(t.size(), 40u);
+  for (const StampedPose& p : t) {
+    EXPECT_LT(p.T_wc.translation().norm(), 1e-3);
+    EXPECT_LT(p.T_wc.so3().log().norm(), 1e-3);
+  }
+}
+
+TEST(System, FastRotationsKeepTracking) {
+  // rpy motion at 3.5× its nominal 40°/s: up to ~4.7° per frame at 30 Hz, like TUM fr1/rpy.
+  const std::string folder = test::generated_sequence("office", "rpy", 60, 5, 3.5);
+  SystemRun r = run_system(folder, test::test_config());
+  double max_step = 0;
+  for (std::size_t i = 1; i < r.seq->size(); ++i)
+    max_step = std::max(max_step, (r.seq->info(i - 1).T_wc->inverse() * *r.seq->info(i).T_wc).so3().log().norm());
+  EXPECT_GT(max_step * 180 / M_PI, 3.5);  // the sequence really is fast
+  EXPECT_EQ(r.system->lost(), 0);
+  const RunEvaluation ev = evaluate_run(*r.seq, *r.pipeline, *r.system, EvalOptions());
+  EXPECT_LT(ev.rpe_rot_rmse_deg, 2.0);
 }
 
 TEST(System, BlackFramesAreLostAndTrackingRecovers) {
@@ -163,7 +193,7 @@ TEST(System, AJumpBackIsRelocalised) {
   auto system = feed(*seq, 55, [&](int i) -> std::optional<std::pair<int, ImageRgb8>> {
     if (i < 45) return std::nullopt;
     const int j = 2 + (i - 45);
-    return std::make_pair(j, seq->load(std::size_t(j)).colour);
+    return std::make_pair(j, seq->load(std::size_t(j)).colour);  // the image of frame j
   });
   const auto& rec = system->records();
   int recovered_by = -1;
@@ -174,13 +204,19 @@ TEST(System, AJumpBackIsRelocalised) {
     }
   ASSERT_GE(recovered_by, 45);
   EXPECT_LE(recovered_by, 50);
-  // After the cut the poses are those of frames 2.. again: near the start of the trajectory.
-  const Trajectory t = system->trajectory();
-  const SE3d first = t.front().T_wc;
-  const SE3d& last = t.back().T_wc;
-  const SE3d truth_rel = seq->info(0).T_wc->inverse() * *seq->info(2 + 54 - 45).T_wc;
-  (void)truth_rel;
-  EXPECT_LT((first.inverse() * last).translation().norm(), 0.5);
+  // After the cut the frames show frames 2.. again: their poses must be those tracked for 2.. before.
+  std::map<int, SE3d> pose_of;  // record index → pose
+  {
+    const Trajectory t = system->trajectory();
+    std::size_t k = 0;
+    for (int r = 0; r < int(rec.size()); ++r)
+      if (!rec[r].lost) pose_of[r] = t[k++].T_wc;
+  }
+  for (int i = recovered_by; i < 55; ++i) {
+    if (rec[i].lost) continue;
+    const int before = 2 + (i - 45);
+    EXPECT_LT((pose_of.at(i).translation() - pose_of.at(before).translation()).norm(), 0.03) << i;
+  }
 }
 
 }  // namespace
