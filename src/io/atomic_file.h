@@ -13,6 +13,12 @@ enum class Overwrite { kNo, kYes };
 /// `overwrite` is kNo, when its folder does not exist, or when writing fails.
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes, Overwrite overwrite = Overwrite::kNo);
 
+/// Checks, before any work starts, that `path` could be written: a non-empty name, not a folder,
+/// not existing unless `overwrite` is kYes, in a folder that exists and is writable. Throws
+/// InputError naming the file otherwise. (The write itself checks again; this is so that a long
+/// run does not find out at its end.)
+void check_output_file(const std::filesystem::path& path, Overwrite overwrite);
+
 /// Reads a whole file; throws InputError naming the file when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 
