@@ -11,7 +11,7 @@ namespace df {
 
 struct PyramidOptions {
   int levels = 4;  ///< 256×192, 128×96, 64×48, 32×24
-  void visit(OptionsVisitor& v) { v.field("levels", levels, "number of pyramid levels, >= 1"); }
+  void visit(OptionsVisitor& v) { v.field("levels", levels, "number of pyramid levels, >= 1", Range::between(1, 16)); }
 };
 
 /// Levels [0, n) of an image; level i has size ceil(w / 2^i) × ceil(h / 2^i).

@@ -14,8 +14,8 @@ struct RectifierOptions {
   int width = 256;   ///< network image width [pixels]
   int height = 192;  ///< network image height [pixels]
   void visit(OptionsVisitor& v) {
-    v.field("width", width, "network image width [pixels]");
-    v.field("height", height, "network image height [pixels]");
+    v.field("width", width, "network image width [pixels]", Range::between(8, 8192));
+    v.field("height", height, "network image height [pixels]", Range::between(8, 8192));
   }
 };
 

@@ -33,26 +33,26 @@ struct EvalOptions {
 
   void visit(OptionsVisitor& v) {
     v.field("max_time_difference", max_time_difference,
-            "[s] largest estimate-ground truth time difference paired (TUM: 0.02)");
+            "[s] largest estimate-ground truth time difference paired (TUM: 0.02)", Range::above(0));
     v.field("time_offset", time_offset, "[s] added to the estimate's timestamps before pairing (TUM: 0)");
     v.field("estimate_scale", estimate_scale,
-            "factor on the estimate's positions before alignment, > 0 (TUM --scale: 1)");
+            "factor on the estimate's positions before alignment, > 0 (TUM --scale: 1)", Range::above(0));
     v.field("alignment", alignment,
             "ATE alignment of the estimate onto the ground truth: se3 (Horn, as TUM), sim3 (Umeyama with "
             "scale, for monocular estimates) or none");
-    v.field("rpe_delta", rpe_delta, "RPE pose pair spacing, > 0, in rpe_delta_unit (TUM: 1)");
+    v.field("rpe_delta", rpe_delta, "RPE pose pair spacing, > 0, in rpe_delta_unit (TUM: 1)", Range::above(0));
     v.field("rpe_delta_unit", rpe_delta_unit, "RPE spacing unit: s (seconds, TUM) or f (frames)");
     v.field("depth_scale", depth_scale,
             "factor on estimated depths before any scale alignment, > 0 (e.g. the Sim3 scale of `eval ate`, "
-            "as the paper scales depth maps by the trajectory's scale)");
+            "as the paper scales depth maps by the trajectory's scale)", Range::above(0));
     v.field("depth_scale_alignment", depth_scale_alignment,
             "scale of each estimated depth map before its metrics: none (metric estimates, or a scale "
             "given on the command line), lsq (least squares) or median (ratio of medians)");
-    v.field("depth_min", depth_min, "[m] pixels whose ground truth is below this are ignored, >= 0");
-    v.field("depth_max", depth_max, "[m] pixels whose ground truth is above this are ignored; 0: no limit");
-    v.field("depth_units_per_metre", depth_units_per_metre, "units per metre of 16-bit depth PNGs (TUM: 5000)");
-    v.field("plot_width", plot_width, "[px] width of the trajectory plot, >= 400");
-    v.field("plot_height", plot_height, "[px] height of the trajectory plot, >= 500");
+    v.field("depth_min", depth_min, "[m] pixels whose ground truth is below this are ignored, >= 0", Range::at_least(0));
+    v.field("depth_max", depth_max, "[m] pixels whose ground truth is above this are ignored; 0: no limit", Range::at_least(0));
+    v.field("depth_units_per_metre", depth_units_per_metre, "units per metre of 16-bit depth PNGs (TUM: 5000)", Range::above(0));
+    v.field("plot_width", plot_width, "[px] width of the trajectory plot, >= 400", Range::between(400, 20000));
+    v.field("plot_height", plot_height, "[px] height of the trajectory plot, >= 500", Range::between(500, 20000));
   }
 };
 

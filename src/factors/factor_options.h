@@ -21,16 +21,16 @@ struct PhotometricOptions {
   int block_size = 96;  ///< pixels per Jacobian block for the blockᵀ·block rank update
 
   void visit(OptionsVisitor& v) {
-    v.field("huber_delta", huber_delta, "Huber threshold on intensity residuals [0..1]");
-    v.field("sigma", sigma, "intensity residual scale; error = sum w*huber(r)/sigma^2");
+    v.field("huber_delta", huber_delta, "Huber threshold on intensity residuals [0..1]", Range::above(0));
+    v.field("sigma", sigma, "intensity residual scale; error = sum w*huber(r)/sigma^2", Range::above(0));
     v.field("uncertainty_power", uncertainty_power,
-            "per-pixel weight (mean b / b)^n from the network's log b: 0 off, 1, 2");
-    v.field("max_uncertainty_weight", max_uncertainty_weight, "cap of the uncertainty weight");
+            "per-pixel weight (mean b / b)^n from the network's log b: 0 off, 1, 2", Range::between(0, 4));
+    v.field("max_uncertainty_weight", max_uncertainty_weight, "cap of the uncertainty weight", Range::above(0));
     v.field("exact_image_gradient", exact_image_gradient,
             "use the bilinear interpolant's own gradient of I_j (else sampled central differences)");
-    v.field("threads", threads, "worker threads over pixels, >= 1");
-    v.field("min_pixels_per_thread", min_pixels_per_thread, "use at most (pixels / this) threads, >= 1");
-    v.field("block_size", block_size, "pixels per Jacobian block in the Hessian accumulation, >= 1");
+    v.field("threads", threads, "worker threads over pixels, >= 1", Range::threads());
+    v.field("min_pixels_per_thread", min_pixels_per_thread, "use at most (pixels / this) threads, >= 1", Range::at_least(1));
+    v.field("block_size", block_size, "pixels per Jacobian block in the Hessian accumulation, >= 1", Range::between(1, 1048576));
   }
   /// The threads used for a level of `pixels` pixels.
   int threads_for(int pixels) const {
@@ -53,13 +53,13 @@ struct GeometricOptions {
   int block_size = 96;       ///< samples per Jacobian block
 
   void visit(OptionsVisitor& v) {
-    v.field("huber_delta", huber_delta, "Huber threshold on depth residuals [m]");
-    v.field("sigma", sigma, "depth residual scale [m]");
-    v.field("samples", samples, "number of sampled pixels of keyframe i, >= 1");
-    v.field("seed", seed, "seed of the pixel sample");
+    v.field("huber_delta", huber_delta, "Huber threshold on depth residuals [m]", Range::above(0));
+    v.field("sigma", sigma, "depth residual scale [m]", Range::above(0));
+    v.field("samples", samples, "number of sampled pixels of keyframe i, >= 1", Range::between(1, 100000000));
+    v.field("seed", seed, "seed of the pixel sample", Range::at_least(0));
     v.field("resample", resample, "draw a new pixel sample at every linearisation");
-    v.field("threads", threads, "worker threads over samples, >= 1");
-    v.field("block_size", block_size, "samples per Jacobian block, >= 1");
+    v.field("threads", threads, "worker threads over samples, >= 1", Range::threads());
+    v.field("block_size", block_size, "samples per Jacobian block, >= 1", Range::between(1, 1048576));
   }
 };
 
@@ -68,15 +68,15 @@ struct ReprojectionOptions {
   double sigma = 1.0;         ///< [px] reprojection residual scale
 
   void visit(OptionsVisitor& v) {
-    v.field("cauchy_scale", cauchy_scale, "Cauchy scale on the reprojection distance [px]");
-    v.field("sigma", sigma, "reprojection residual scale [px]");
+    v.field("cauchy_scale", cauchy_scale, "Cauchy scale on the reprojection distance [px]", Range::above(0));
+    v.field("sigma", sigma, "reprojection residual scale [px]", Range::above(0));
   }
 };
 
 struct CodePriorOptions {
   double sigma = 1.0;  ///< the latent space is trained towards N(0, I)
 
-  void visit(OptionsVisitor& v) { v.field("sigma", sigma, "standard deviation of the zero-mean code prior"); }
+  void visit(OptionsVisitor& v) { v.field("sigma", sigma, "standard deviation of the zero-mean code prior", Range::above(0)); }
 };
 
 struct PosePriorOptions {
@@ -84,8 +84,8 @@ struct PosePriorOptions {
   double sigma_rotation = 1e-4;     ///< [rad]
 
   void visit(OptionsVisitor& v) {
-    v.field("sigma_translation", sigma_translation, "pose prior standard deviation of translation [m]");
-    v.field("sigma_rotation", sigma_rotation, "pose prior standard deviation of rotation [rad]");
+    v.field("sigma_translation", sigma_translation, "pose prior standard deviation of translation [m]", Range::above(0));
+    v.field("sigma_rotation", sigma_rotation, "pose prior standard deviation of rotation [rad]", Range::above(0));
   }
 };
 

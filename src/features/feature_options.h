@@ -39,13 +39,13 @@ struct KeypointOptions {
   bool redistribute = true;
 
   void visit(OptionsVisitor& v) {
-    v.field("threshold", threshold, "BRISK/AGAST detection threshold on 8-bit intensities");
-    v.field("octaves", octaves, "BRISK scale-space octaves (0: single scale)");
-    v.field("pattern_scale", pattern_scale, "scale of the BRISK sampling pattern");
-    v.field("min_separation", min_separation, "suppression radius across layers [pixels x layer scale]");
-    v.field("grid_cols", grid_cols, "bucketing grid columns, >= 1");
-    v.field("grid_rows", grid_rows, "bucketing grid rows, >= 1");
-    v.field("max_keypoints", max_keypoints, "most keypoints kept per frame, >= 1");
+    v.field("threshold", threshold, "BRISK/AGAST detection threshold on 8-bit intensities", Range::between(1, 255));
+    v.field("octaves", octaves, "BRISK scale-space octaves (0: single scale)", Range::between(0, 8));
+    v.field("pattern_scale", pattern_scale, "scale of the BRISK sampling pattern", Range::above(0));
+    v.field("min_separation", min_separation, "suppression radius across layers [pixels x layer scale]", Range::at_least(0));
+    v.field("grid_cols", grid_cols, "bucketing grid columns, >= 1", Range::between(1, 1024));
+    v.field("grid_rows", grid_rows, "bucketing grid rows, >= 1", Range::between(1, 1024));
+    v.field("max_keypoints", max_keypoints, "most keypoints kept per frame, >= 1", Range::between(1, 1000000));
     v.field("redistribute", redistribute, "give budget unused by sparse cells to the strongest other keypoints");
   }
 };
@@ -65,8 +65,8 @@ struct MatcherOptions {
 
   void visit(OptionsVisitor& v) {
     v.field("cross_check", cross_check, "mutual nearest neighbours only");
-    v.field("ratio", ratio, "Lowe ratio test threshold, in (0, 1]; 1 disables it");
-    v.field("max_distance", max_distance, "largest accepted Hamming distance [bits]");
+    v.field("ratio", ratio, "Lowe ratio test threshold, in (0, 1]; 1 disables it", Range::above_up_to(0, 1));
+    v.field("max_distance", max_distance, "largest accepted Hamming distance [bits]", Range::between(0, 512));
   }
 };
 
@@ -91,12 +91,12 @@ struct VerificationOptions {
 
   void visit(OptionsVisitor& v) {
     v.field("method", method, "robust estimator: ransac, usac_default, usac_accurate, usac_magsac or lmeds");
-    v.field("threshold", threshold, "RANSAC inlier threshold [pixels]");
-    v.field("confidence", confidence, "RANSAC confidence, in (0, 1)");
-    v.field("max_iterations", max_iterations, "RANSAC iteration cap");
-    v.field("min_inliers", min_inliers, "fewest inliers for a verified pair, >= 5");
+    v.field("threshold", threshold, "RANSAC inlier threshold [pixels]", Range::above(0));
+    v.field("confidence", confidence, "RANSAC confidence, in (0, 1)", Range::open(0, 1));
+    v.field("max_iterations", max_iterations, "RANSAC iteration cap", Range::between(1, 10000000));
+    v.field("min_inliers", min_inliers, "fewest inliers for a verified pair, >= 5", Range::at_least(5));
     v.field("max_depth_in_baselines", max_depth_in_baselines,
-            "cheirality test: triangulated points further than this (in baselines) are not counted");
+            "cheirality test: triangulated points further than this (in baselines) are not counted", Range::above(0));
   }
 };
 

@@ -43,19 +43,19 @@ struct GraphOptions {
   void visit(OptionsVisitor& v) {
     v.field("algorithm", algorithm, "levenberg_marquardt or gauss_newton");
     v.field("linear_solver", linear_solver, "cholmod_supernodal, cholmod_simplicial, eigen_ldlt or block_supernodal");
-    v.field("max_iterations_per_update", max_iterations_per_update, "iterations of one update() at most, >= 1");
-    v.field("relative_error_tolerance", relative_error_tolerance, "stop when the error drops by less than this fraction");
-    v.field("step_tolerance", step_tolerance, "stop when the step norm is below this (tangent units)");
+    v.field("max_iterations_per_update", max_iterations_per_update, "iterations of one update() at most, >= 1", Range::between(1, 100000));
+    v.field("relative_error_tolerance", relative_error_tolerance, "stop when the error drops by less than this fraction", Range::at_least(0));
+    v.field("step_tolerance", step_tolerance, "stop when the step norm is below this (tangent units)", Range::at_least(0));
     v.field("relinearize_threshold_pose", relinearize_threshold_pose,
-            "relinearise a pose once it moved this far (tangent norm, m and rad); 0 = always");
+            "relinearise a pose once it moved this far (tangent norm, m and rad); 0 = always", Range::at_least(0));
     v.field("relinearize_threshold_vector", relinearize_threshold_vector,
-            "relinearise a vector (code, point) once it moved this far (norm); 0 = always");
-    v.field("lm_initial_lambda", lm_initial_lambda, "initial Levenberg-Marquardt damping of each update");
-    v.field("lm_min_lambda", lm_min_lambda, "smallest damping");
-    v.field("lm_max_lambda", lm_max_lambda, "largest damping; the iteration gives up beyond it");
-    v.field("lm_min_gain_ratio", lm_min_gain_ratio, "accept a step when actual/predicted decrease exceeds this");
-    v.field("lm_min_diagonal", lm_min_diagonal, "diag(H) is clamped to at least this before damping");
-    v.field("lm_max_diagonal", lm_max_diagonal, "diag(H) is clamped to at most this before damping");
+            "relinearise a vector (code, point) once it moved this far (norm); 0 = always", Range::at_least(0));
+    v.field("lm_initial_lambda", lm_initial_lambda, "initial Levenberg-Marquardt damping of each update", Range::at_least(0));
+    v.field("lm_min_lambda", lm_min_lambda, "smallest damping", Range::at_least(0));
+    v.field("lm_max_lambda", lm_max_lambda, "largest damping; the iteration gives up beyond it", Range::above(0));
+    v.field("lm_min_gain_ratio", lm_min_gain_ratio, "accept a step when actual/predicted decrease exceeds this", Range{0, 1, false, true});
+    v.field("lm_min_diagonal", lm_min_diagonal, "diag(H) is clamped to at least this before damping", Range::at_least(0));
+    v.field("lm_max_diagonal", lm_max_diagonal, "diag(H) is clamped to at most this before damping", Range::above(0));
   }
 
   /// Throws UsageError naming the first option out of range.

@@ -4,6 +4,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <utility>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -29,6 +33,21 @@ std::string format_double(double v) {
   return s;
 }
 
+/// "[1, 256]", ">= 0", "> 0", "(0, 1]": the range as people write it.
+std::string describe(const Range& r) {
+  auto num = [](double v) {
+    char buf[64];
+    const auto res = std::to_chars(buf, buf + sizeof(buf), v);
+    return std::string(buf, res.ptr);
+  };
+  const bool lo = std::isfinite(r.min), hi = std::isfinite(r.max);
+  if (lo && hi)
+    return std::string(r.min_open ? "(" : "[") + num(r.min) + ", " + num(r.max) + (r.max_open ? ")" : "]");
+  if (lo) return std::string(r.min_open ? "> " : ">= ") + num(r.min);
+  if (hi) return std::string(r.max_open ? "< " : "<= ") + num(r.max);
+  return "any number";
+}
+
 class YamlDumper : public OptionsVisitor {
  public:
   void field(const char* name, bool& v, const char* doc) override { line(name, v ? "true" : "false", doc); }
@@ -45,6 +64,7 @@ class YamlDumper : public OptionsVisitor {
     ++depth_;
   }
   void end_section() override { --depth_; }
+  void range(const char*, const Range& r) override { range_ = r; }
 
  private:
   std::string indent() const { return std::string(2 * depth_, ' '); }
@@ -53,10 +73,13 @@ class YamlDumper : public OptionsVisitor {
   }
   void line(const char* name, const std::string& value, const char* doc) {
     comment(doc);
+    if (range_) out_ << indent() << "# accepted: " << describe(*range_) << "\n";
+    range_.reset();
     out_ << indent() << name << ": " << value << "\n";
   }
   std::ostringstream out_;
   int depth_ = 0;
+  std::optional<Range> range_;  // of the next field
 };
 
 class YamlLoader : public OptionsVisitor {
@@ -64,7 +87,7 @@ class YamlLoader : public OptionsVisitor {
   YamlLoader(YAML::Node root, std::string source) : source_(std::move(source)) { stack_.push_back({root, ""}); }
 
   void field(const char* name, bool& v, const char* doc) override { read(name, v, "true or false"); }
-  void field(const char* name, int& v, const char* doc) override { read(name, v, "an integer"); }
+  void field(const char* name, int& v, const char* doc) override { read_int(name, v); }
   void field(const char* name, double& v, const char* doc) override { read(name, v, "a number"); }
   void field(const char* name, std::string& v, const char* doc) override { read(name, v, "a string"); }
 
@@ -87,6 +110,7 @@ class YamlLoader : public OptionsVisitor {
     check_unknown(stack_.back());
     stack_.pop_back();
   }
+  void range(const char*, const Range& r) override { range_ = r; }
 
  private:
   struct Level {
@@ -100,22 +124,62 @@ class YamlLoader : public OptionsVisitor {
     return p.empty() ? name : p + "." + name;
   }
 
-  template <typename T>
-  void read(const char* name, T& v, const char* expected) {
+  /// The node of `name` in the current mapping, or a null node when the file leaves it out.
+  YAML::Node node_of(const char* name) {
     Level& top = stack_.back();
     top.known.insert(name);
-    if (!top.node || !top.node.IsMap() || !top.node[name]) return;
-    const YAML::Node n = top.node[name];
+    if (!top.node || !top.node.IsMap() || !top.node[name]) return YAML::Node(YAML::NodeType::Undefined);
+    return top.node[name];
+  }
+
+  template <typename T>
+  void read(const char* name, T& v, const char* expected) {
+    const std::optional<Range> r = std::exchange(range_, std::nullopt);
+    const YAML::Node n = node_of(name);
+    if (!n.IsDefined()) return;
+    T parsed{};
     try {
       if (!n.IsScalar()) throw YAML::BadConversion(n.Mark());
-      T parsed = n.as<T>();
+      parsed = n.as<T>();
       if constexpr (std::is_same_v<T, double>) {
         if (!std::isfinite(parsed)) throw YAML::BadConversion(n.Mark());
       }
-      v = parsed;
     } catch (const YAML::BadConversion&) {
       throw InputError(source_, n.Mark().line + 1, path(name), std::string("expected ") + expected);
     }
+    if constexpr (std::is_same_v<T, double>) check(n, name, parsed, r);
+    v = parsed;
+  }
+
+  /// Integers apart, so that a number too large for an int or with a fraction says so instead of
+  /// "expected an integer".
+  void read_int(const char* name, int& v) {
+    const std::optional<Range> r = std::exchange(range_, std::nullopt);
+    const YAML::Node n = node_of(name);
+    if (!n.IsDefined()) return;
+    const int line = n.Mark().line + 1;
+    double d = 0;
+    try {
+      if (!n.IsScalar()) throw YAML::BadConversion(n.Mark());
+      d = n.as<double>();
+    } catch (const YAML::BadConversion&) {
+      throw InputError(source_, line, path(name), "expected an integer, got '" + (n.IsScalar() ? n.Scalar() : "a list or mapping") + "'");
+    }
+    if (!std::isfinite(d) || d != std::floor(d))
+      throw InputError(source_, line, path(name), "expected an integer, got '" + n.Scalar() + "'");
+    check(n, name, d, r);
+    if (d < std::numeric_limits<int>::min() || d > std::numeric_limits<int>::max())
+      throw InputError(source_, line, path(name), n.Scalar() + " is out of the range of an integer");
+    try {
+      v = n.as<int>();
+    } catch (const YAML::BadConversion&) {  // e.g. "1e3": a whole number, but not in integer syntax
+      v = static_cast<int>(d);
+    }
+  }
+
+  void check(const YAML::Node& n, const char* name, double value, const std::optional<Range>& r) const {
+    if (r && !r->contains(value))
+      throw InputError(source_, n.Mark().line + 1, path(name), n.Scalar() + " is out of range; accepted: " + describe(*r));
   }
 
   void check_unknown(const Level& level) const {
@@ -132,6 +196,34 @@ class YamlLoader : public OptionsVisitor {
 
   std::string source_;
   std::vector<Level> stack_;
+  std::optional<Range> range_;  // of the next field
+};
+
+/// Checks the current values against their ranges (the defaults, or values set in code).
+class RangeChecker : public OptionsVisitor {
+ public:
+  void field(const char*, bool&, const char*) override { range_.reset(); }
+  void field(const char* name, int& v, const char*) override { check(name, v); }
+  void field(const char* name, double& v, const char*) override { check(name, v); }
+  void field(const char*, std::string&, const char*) override { range_.reset(); }
+
+ protected:
+  void begin_section(const char* name, const char*) override { path_.push_back(name); }
+  void end_section() override { path_.pop_back(); }
+  void range(const char*, const Range& r) override { range_ = r; }
+
+ private:
+  void check(const char* name, double v) {
+    const std::optional<Range> r = std::exchange(range_, std::nullopt);
+    if (!r || r->contains(v)) return;
+    std::string key;
+    for (const std::string& p : path_) key += p + ".";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    throw UsageError(key + name + ": " + buf + " is out of range; accepted: " + describe(*r));
+  }
+  std::vector<std::string> path_;
+  std::optional<Range> range_;
 };
 
 }  // namespace
@@ -158,6 +250,11 @@ void load_options_yaml(std::string_view yaml, const std::string& source_name, Vi
     throw InputError(source_name, e.mark.line + 1, "", e.msg);
   }
   loader.check_all_used();
+}
+
+void check_option_ranges(VisitableOptions options) {
+  RangeChecker c;
+  options.visit(c);
 }
 
 void load_options_file(const std::string& path, VisitableOptions options) {

@@ -31,17 +31,17 @@ struct IoOptions {
 
   void visit(OptionsVisitor& v) {
     v.field("depth_max_time_difference", depth_max_time_difference,
-            "[s] largest colour-depth time difference paired (TUM associate.py: 0.02)");
+            "[s] largest colour-depth time difference paired (TUM associate.py: 0.02)", Range::at_least(0));
     v.field("depth_time_offset", depth_time_offset,
             "[s] added to depth timestamps before pairing (TUM associate.py --offset: 0)");
     v.field("groundtruth_max_gap", groundtruth_max_gap,
-            "[s] ground truth is interpolated only between samples at most this far from the frame");
+            "[s] ground truth is interpolated only between samples at most this far from the frame", Range::at_least(0));
     v.field("image_folder_fps", image_folder_fps,
-            "[frames/s] timing of image folders whose file names are not numbers");
+            "[frames/s] timing of image folders whose file names are not numbers", Range::above(0));
     v.field("image_folder_stem_unit", image_folder_stem_unit,
-            "[s] time of one unit of numeric image file names (1e-9 for nanoseconds)");
-    v.field("scannet_fps", scannet_fps, "[frames/s] ScanNet frame N is at time N / fps");
-    v.field("video_fps", video_fps, "[frames/s] fallback for videos that report no frame rate");
+            "[s] time of one unit of numeric image file names (1e-9 for nanoseconds)", Range::above(0));
+    v.field("scannet_fps", scannet_fps, "[frames/s] ScanNet frame N is at time N / fps", Range::above(0));
+    v.field("video_fps", video_fps, "[frames/s] fallback for videos that report no frame rate", Range::above(0));
     v.field("euroc_camera", euroc_camera, "EuRoC camera folder under mav0 (cam0 = left)");
   }
 

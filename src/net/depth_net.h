@@ -24,7 +24,7 @@ struct NetOptions {
   int threads = 2;         ///< torch intra-op threads at inference
   void visit(OptionsVisitor& v) {
     v.field("model", model, "network model folder (config.json + weights.pt); empty: the shipped models/default");
-    v.field("threads", threads, "torch threads used by the network at inference");
+    v.field("threads", threads, "torch threads used by the network at inference", Range::threads());
   }
 };
 

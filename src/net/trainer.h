@@ -44,22 +44,22 @@ struct TrainOptions {
   bool quiet = false;              ///< no progress bar
   AugmentOptions augment;
   void visit(OptionsVisitor& v) {
-    v.field("iterations", iterations, "optimiser steps in all");
-    v.field("batch_size", batch_size, "frames per step");
-    v.field("learning_rate", learning_rate, "Adam learning rate");
-    v.field("lr_decay_start", lr_decay_start, "fraction of the iterations after which the learning rate drops");
-    v.field("lr_decay_factor", lr_decay_factor, "factor of that drop");
-    v.field("kl_weight", kl_weight, "final KL weight beta");
-    v.field("kl_warmup", kl_warmup, "iterations over which beta rises linearly from 0");
-    v.field("code_noise", code_noise, "final scale of the code sampling noise (rises with beta)");
-    v.field("prediction_weight", prediction_weight, "weight of the single-image prediction L1 loss");
-    v.field("prediction_warmup", prediction_warmup, "iterations over which the prediction weight rises from 0");
-    v.field("validate_every", validate_every, "iterations between validations");
-    v.field("checkpoint_every", checkpoint_every, "iterations between checkpoints");
+    v.field("iterations", iterations, "optimiser steps in all", Range::between(1, 100000000));
+    v.field("batch_size", batch_size, "frames per step", Range::between(1, 4096));
+    v.field("learning_rate", learning_rate, "Adam learning rate", Range::above(0));
+    v.field("lr_decay_start", lr_decay_start, "fraction of the iterations after which the learning rate drops", Range::between(0, 1));
+    v.field("lr_decay_factor", lr_decay_factor, "factor of that drop", Range::above_up_to(0, 1));
+    v.field("kl_weight", kl_weight, "final KL weight beta", Range::at_least(0));
+    v.field("kl_warmup", kl_warmup, "iterations over which beta rises linearly from 0", Range::at_least(0));
+    v.field("code_noise", code_noise, "final scale of the code sampling noise (rises with beta)", Range::at_least(0));
+    v.field("prediction_weight", prediction_weight, "weight of the single-image prediction L1 loss", Range::at_least(0));
+    v.field("prediction_warmup", prediction_warmup, "iterations over which the prediction weight rises from 0", Range::at_least(0));
+    v.field("validate_every", validate_every, "iterations between validations", Range::at_least(1));
+    v.field("checkpoint_every", checkpoint_every, "iterations between checkpoints", Range::at_least(1));
     v.field("max_frames_per_dataset", max_frames_per_dataset, "frames used per dataset, <= 0: all");
-    v.field("validation_fraction", validation_fraction, "share of scenes held out without a validation set");
-    v.field("seed", seed, "seed of initialisation, data order and augmentation");
-    v.field("threads", threads, "torch threads");
+    v.field("validation_fraction", validation_fraction, "share of scenes held out without a validation set", Range{0, 1, false, true});
+    v.field("seed", seed, "seed of initialisation, data order and augmentation", Range::at_least(0));
+    v.field("threads", threads, "torch threads", Range::threads());
     v.section("augment", augment, "photometric and flip augmentation");
   }
 };
@@ -69,6 +69,10 @@ struct TrainStats {
   int iteration = 0;
   double loss = 0, recon_l1 = 0, pred_l1 = 0, kl = 0;
 };
+
+/// The iteration stored in out_dir/checkpoint.pt, or -1 when there is none. Throws InputError
+/// naming the file when it exists but cannot be read.
+int checkpoint_iteration(const std::string& out_dir);
 
 /// Trains into `out_dir` (config.json, weights.pt, checkpoint.pt, training_log.txt); resumes from
 /// out_dir/checkpoint.pt when it exists. Returns the last validation (or training) stats.

@@ -28,12 +28,12 @@ struct AugmentOptions {
   double blur_probability = 0.2;  ///< chance of a 3×3 box blur
   double flip_probability = 0.5;  ///< chance of a horizontal flip (camera mirrored: cx → W − 1 − cx)
   void visit(OptionsVisitor& v) {
-    v.field("brightness", brightness, "± additive brightness offset");
-    v.field("contrast", contrast, "± relative contrast gain");
-    v.field("gamma", gamma, "gamma drawn in [1 - g, 1 + g]");
-    v.field("noise", noise, "sigma of additive Gaussian noise");
-    v.field("blur_probability", blur_probability, "probability of a 3x3 box blur");
-    v.field("flip_probability", flip_probability, "probability of a horizontal flip");
+    v.field("brightness", brightness, "± additive brightness offset", Range::between(0, 1));
+    v.field("contrast", contrast, "± relative contrast gain", Range::between(0, 1));
+    v.field("gamma", gamma, "gamma drawn in [1 - g, 1 + g]", Range{0, 1, false, true});
+    v.field("noise", noise, "sigma of additive Gaussian noise", Range::between(0, 1));
+    v.field("blur_probability", blur_probability, "probability of a 3x3 box blur", Range::probability());
+    v.field("flip_probability", flip_probability, "probability of a horizontal flip", Range::probability());
   }
 };
 

@@ -51,12 +51,12 @@ struct SfmOptions {
   bool prior_on_prediction = true;
 
   void visit(OptionsVisitor& v) {
-    v.field("perturb_translation", perturb_translation, "sigma of the translation noise on all poses but the first [m]");
-    v.field("perturb_rotation", perturb_rotation, "sigma of the rotation noise per axis [rad]");
-    v.field("seed", seed, "seed of the pose perturbation");
-    v.field("coarsest_level", coarsest_level, "photometric factors run coarse to fine from this pyramid level");
-    v.field("iterations_per_level", iterations_per_level, "Levenberg-Marquardt iterations per pyramid level");
-    v.field("max_pair_distance", max_pair_distance, "connect keyframes at most this many apart (0: all pairs)");
+    v.field("perturb_translation", perturb_translation, "sigma of the translation noise on all poses but the first [m]", Range::at_least(0));
+    v.field("perturb_rotation", perturb_rotation, "sigma of the rotation noise per axis [rad]", Range::at_least(0));
+    v.field("seed", seed, "seed of the pose perturbation", Range::at_least(0));
+    v.field("coarsest_level", coarsest_level, "photometric factors run coarse to fine from this pyramid level", Range::between(0, 15));
+    v.field("iterations_per_level", iterations_per_level, "Levenberg-Marquardt iterations per pyramid level", Range::between(1, 10000));
+    v.field("max_pair_distance", max_pair_distance, "connect keyframes at most this many apart (0: all pairs)", Range::at_least(0));
     v.field("prior_on_prediction", prior_on_prediction, "centre the code priors on the predicted codes (else on zero)");
   }
 };

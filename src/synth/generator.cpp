@@ -28,9 +28,9 @@ void add(LinearImage& sum, const LinearImage& x) {
 void SequenceSpec::visit(OptionsVisitor& v) {
   v.field("scene", scene, "scene family: office, living_room, corridor, tabletop, textured_wall or low_texture");
   v.field("motion", motion, "motion family: xyz, rpy, 360, desk, loop, fast or tour");
-  v.field("frames", frames, "number of frames");
-  v.field("seed", seed, "scene seed, >= 0");
-  v.field("trajectory_seed", trajectory_seed, "trajectory seed, >= 0; -1: the scene seed");
+  v.field("frames", frames, "number of frames", Range::between(1, 10000000));
+  v.field("seed", seed, "scene seed, >= 0", Range::at_least(0));
+  v.field("trajectory_seed", trajectory_seed, "trajectory seed, >= 0; -1: the scene seed", Range::at_least(-1));
   v.field("size", size, "image size WIDTHxHEIGHT");
 }
 

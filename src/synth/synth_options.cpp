@@ -15,58 +15,58 @@ bool power_of_two(int v) { return v > 0 && (v & (v - 1)) == 0; }
 }  // namespace
 
 void SceneOptions::visit(OptionsVisitor& v) {
-  v.field("texture_size", texture_size, "texels per side of periodic procedural textures, a power of two in 64..4096");
-  v.field("poster_texture_size", poster_texture_size, "texels per side of posters and other one-off textures, a power of two in 64..4096");
+  v.field("texture_size", texture_size, "texels per side of periodic procedural textures, a power of two in 64..4096", Range::between(64, 4096));
+  v.field("poster_texture_size", poster_texture_size, "texels per side of posters and other one-off textures, a power of two in 64..4096", Range::between(64, 4096));
   v.field("texture_folder", texture_folder,
           "image textures beside the procedural ones: \"\" none, \"auto\" (GIMP patterns if installed) or a folder");
   v.field("image_texture_probability", image_texture_probability,
-          "chance that a surface uses an image texture when the folder has any, in [0, 1]");
-  v.field("clutter", clutter, "multiplies the number of small objects, in [0, 4]");
-  v.field("texture_contrast", texture_contrast, "multiplies the contrast of procedural textures, in [0, 2]");
+          "chance that a surface uses an image texture when the folder has any, in [0, 1]", Range::probability());
+  v.field("clutter", clutter, "multiplies the number of small objects, in [0, 4]", Range::between(0, 4));
+  v.field("texture_contrast", texture_contrast, "multiplies the contrast of procedural textures, in [0, 2]", Range::between(0, 2));
 }
 
 void LightingOptions::visit(OptionsVisitor& v) {
-  v.field("light_intensity", light_intensity, "multiplies every light's radiance, > 0");
-  v.field("ambient", ambient, "uniform ambient radiance (stands in for bounced light), >= 0");
+  v.field("light_intensity", light_intensity, "multiplies every light's radiance, > 0", Range::above(0));
+  v.field("ambient", ambient, "uniform ambient radiance (stands in for bounced light), >= 0", Range::at_least(0));
   v.field("shadows", shadows, "lights cast shadows");
-  v.field("light_samples", light_samples, "samples per area light and lightmap texel (1: hard shadows), 1..64");
-  v.field("ao_samples", ao_samples, "ambient-occlusion rays per lightmap texel (0: none), 0..256");
-  v.field("ao_distance", ao_distance, "[m] occluders further than this do not darken the ambient term, > 0");
-  v.field("lightmap_texel", lightmap_texel, "[m] spacing of the baked lighting, in [0.005, 0.5]");
+  v.field("light_samples", light_samples, "samples per area light and lightmap texel (1: hard shadows), 1..64", Range::between(1, 64));
+  v.field("ao_samples", ao_samples, "ambient-occlusion rays per lightmap texel (0: none), 0..256", Range::between(0, 256));
+  v.field("ao_distance", ao_distance, "[m] occluders further than this do not darken the ambient term, > 0", Range::above(0));
+  v.field("lightmap_texel", lightmap_texel, "[m] spacing of the baked lighting, in [0.005, 0.5]", Range::between(0.005, 0.5));
 }
 
 void RenderOptions::visit(OptionsVisitor& v) {
-  v.field("threads", threads, "rendering threads (0: all hardware threads); output is identical for any value");
-  v.field("edge_samples", edge_samples, "extra colour samples in pixels crossed by geometry edges (0: none), 0..16");
-  v.field("focal_factor", focal_factor, "fx = fy = focal_factor x image width (Kinect: 525/640)");
+  v.field("threads", threads, "rendering threads (0: all hardware threads); output is identical for any value", Range::between(0, kMaxThreads));
+  v.field("edge_samples", edge_samples, "extra colour samples in pixels crossed by geometry edges (0: none), 0..16", Range::between(0, 16));
+  v.field("focal_factor", focal_factor, "fx = fy = focal_factor x image width (Kinect: 525/640)", Range::above(0));
 }
 
 void CameraEffectsOptions::visit(OptionsVisitor& v) {
-  v.field("exposure_target", exposure_target, "linear value the median scene luminance is exposed to, in (0, 1)");
-  v.field("exposure_variation", exposure_variation, "[stops] amplitude of exposure changes over time (0: constant)");
-  v.field("exposure_period", exposure_period, "[s] typical period of exposure and gain changes, > 0");
-  v.field("gain_variation", gain_variation, "[stops] amplitude of sensor gain changes (they scale the noise too)");
-  v.field("read_noise", read_noise, "read noise standard deviation, linear intensity (white = 1), >= 0");
-  v.field("shot_noise", shot_noise, "shot noise standard deviation at intensity 1 (grows as sqrt), >= 0");
-  v.field("vignetting", vignetting, "brightness lost at the image corners, in [0, 0.9]");
-  v.field("lens_blur", lens_blur, "[px] standard deviation of the lens blur (0: sharp), in [0, 3]");
-  v.field("motion_blur_samples", motion_blur_samples, "renders averaged over the shutter time (0 or 1: no motion blur), 0..32");
-  v.field("shutter", shutter, "shutter time as a fraction of the frame interval, in (0, 1]");
+  v.field("exposure_target", exposure_target, "linear value the median scene luminance is exposed to, in (0, 1)", Range::open(0, 1));
+  v.field("exposure_variation", exposure_variation, "[stops] amplitude of exposure changes over time (0: constant)", Range::at_least(0));
+  v.field("exposure_period", exposure_period, "[s] typical period of exposure and gain changes, > 0", Range::above(0));
+  v.field("gain_variation", gain_variation, "[stops] amplitude of sensor gain changes (they scale the noise too)", Range::at_least(0));
+  v.field("read_noise", read_noise, "read noise standard deviation, linear intensity (white = 1), >= 0", Range::at_least(0));
+  v.field("shot_noise", shot_noise, "shot noise standard deviation at intensity 1 (grows as sqrt), >= 0", Range::at_least(0));
+  v.field("vignetting", vignetting, "brightness lost at the image corners, in [0, 0.9]", Range::between(0, 0.9));
+  v.field("lens_blur", lens_blur, "[px] standard deviation of the lens blur (0: sharp), in [0, 3]", Range::between(0, 3));
+  v.field("motion_blur_samples", motion_blur_samples, "renders averaged over the shutter time (0 or 1: no motion blur), 0..32", Range::between(0, 32));
+  v.field("shutter", shutter, "shutter time as a fraction of the frame interval, in (0, 1]", Range::above_up_to(0, 1));
 }
 
 void TrajectoryOptions::visit(OptionsVisitor& v) {
-  v.field("fps", fps, "[frames/s] frame rate, > 0");
-  v.field("speed", speed, "multiplies every motion family's nominal speed, in (0, 10]");
-  v.field("clearance", clearance, "[m] closest a surface may come to the camera, > 0");
-  v.field("close_clearance", close_clearance, "[m] the same for close-up scenes (tabletop), > 0");
-  v.field("jitter_position", jitter_position, "[m] RMS handheld translation jitter, >= 0");
-  v.field("jitter_rotation", jitter_rotation, "[deg] RMS handheld rotation jitter, >= 0");
-  v.field("min_hit_fraction", min_hit_fraction, "fraction of view rays that must hit geometry within max_view_depth, in [0, 1]");
-  v.field("max_view_depth", max_view_depth, "[m] rays beyond this see nothing, > 0");
-  v.field("min_median_depth", min_median_depth, "[m] smallest median depth of a view, >= 0");
-  v.field("near_depth", near_depth, "[m] depth below which a view ray counts as near, >= 0");
-  v.field("max_near_fraction", max_near_fraction, "largest fraction of near view rays, in [0, 1]");
-  v.field("max_attempts", max_attempts, "random paths tried before giving up, >= 1");
+  v.field("fps", fps, "[frames/s] frame rate, > 0", Range::above(0));
+  v.field("speed", speed, "multiplies every motion family's nominal speed, in (0, 10]", Range::above_up_to(0, 10));
+  v.field("clearance", clearance, "[m] closest a surface may come to the camera, > 0", Range::above(0));
+  v.field("close_clearance", close_clearance, "[m] the same for close-up scenes (tabletop), > 0", Range::above(0));
+  v.field("jitter_position", jitter_position, "[m] RMS handheld translation jitter, >= 0", Range::at_least(0));
+  v.field("jitter_rotation", jitter_rotation, "[deg] RMS handheld rotation jitter, >= 0", Range::at_least(0));
+  v.field("min_hit_fraction", min_hit_fraction, "fraction of view rays that must hit geometry within max_view_depth, in [0, 1]", Range::probability());
+  v.field("max_view_depth", max_view_depth, "[m] rays beyond this see nothing, > 0", Range::above(0));
+  v.field("min_median_depth", min_median_depth, "[m] smallest median depth of a view, >= 0", Range::at_least(0));
+  v.field("near_depth", near_depth, "[m] depth below which a view ray counts as near, >= 0", Range::at_least(0));
+  v.field("max_near_fraction", max_near_fraction, "largest fraction of near view rays, in [0, 1]", Range::probability());
+  v.field("max_attempts", max_attempts, "random paths tried before giving up, >= 1", Range::between(1, 1000000));
 }
 
 void SynthOptions::validate() const {

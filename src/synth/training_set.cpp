@@ -26,16 +26,16 @@ std::string clip_name(int index) {
 }  // namespace
 
 void TrainingOptions::visit(OptionsVisitor& v) {
-  v.field("frames", frames, "frames in all clips together");
-  v.field("clip_frames", clip_frames, "frames per clip");
-  v.field("clips_per_scene", clips_per_scene, "clips that share one scene");
+  v.field("frames", frames, "frames in all clips together", Range::between(1, 100000000));
+  v.field("clip_frames", clip_frames, "frames per clip", Range::between(1, 10000000));
+  v.field("clips_per_scene", clips_per_scene, "clips that share one scene", Range::between(1, 1000000));
   v.field("size", size, "image size WIDTHxHEIGHT");
-  v.field("seed", seed, "seed of the whole set");
-  v.field("texture_size", texture_size, "texels per side of periodic textures");
-  v.field("poster_texture_size", poster_texture_size, "texels per side of posters, paper, screens");
-  v.field("lightmap_texel", lightmap_texel, "[m] spacing of the baked lighting");
-  v.field("light_samples", light_samples, "soft-shadow samples per light and lightmap texel");
-  v.field("ao_samples", ao_samples, "ambient-occlusion rays per lightmap texel");
+  v.field("seed", seed, "seed of the whole set", Range::at_least(0));
+  v.field("texture_size", texture_size, "texels per side of periodic textures", Range::between(64, 4096));
+  v.field("poster_texture_size", poster_texture_size, "texels per side of posters, paper, screens", Range::between(64, 4096));
+  v.field("lightmap_texel", lightmap_texel, "[m] spacing of the baked lighting", Range::between(0.005, 0.5));
+  v.field("light_samples", light_samples, "soft-shadow samples per light and lightmap texel", Range::between(1, 64));
+  v.field("ao_samples", ao_samples, "ambient-occlusion rays per lightmap texel", Range::between(0, 256));
 }
 
 void TrainingOptions::validate() const {

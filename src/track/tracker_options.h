@@ -25,24 +25,24 @@ struct TrackerOptions {
   int relocalisation_level = 2;   ///< finest level relocalisation aligns at (64×48)
 
   void visit(OptionsVisitor& v) {
-    v.field("levels", levels, "pyramid levels used, coarse to fine, >= 1");
-    v.field("max_iterations_fine", max_iterations_fine, "iteration cap at level 0");
-    v.field("max_iterations_coarse", max_iterations_coarse, "iteration cap at each coarser level");
-    v.field("huber_delta", huber_delta, "Huber threshold on intensity residuals [0..1]; also the inlier test");
-    v.field("min_update_norm", min_update_norm, "a level stops when the update norm is below this");
-    v.field("min_relative_decrease", min_relative_decrease, "a level stops when the error falls by less than this fraction");
-    v.field("initial_lambda", initial_lambda, "LM damping at the start of each level (0: Gauss-Newton)");
-    v.field("lambda_first", lambda_first, "damping set by a rejected step when it was 0 (relative to diag H)");
-    v.field("lambda_up", lambda_up, "damping multiplier after a rejected step");
-    v.field("lambda_down", lambda_down, "damping multiplier after an accepted step");
-    v.field("max_rejections", max_rejections, "consecutive rejected steps that end a level");
-    v.field("min_inlier_ratio", min_inlier_ratio, "below this inlier ratio tracking is lost");
-    v.field("max_error", max_error, "above this mean Huber loss tracking is lost");
-    v.field("min_pixels", min_pixels, "fewest usable pixels for a level to be solved");
+    v.field("levels", levels, "pyramid levels used, coarse to fine, >= 1", Range::between(1, 16));
+    v.field("max_iterations_fine", max_iterations_fine, "iteration cap at level 0", Range::between(1, 10000));
+    v.field("max_iterations_coarse", max_iterations_coarse, "iteration cap at each coarser level", Range::between(0, 10000));
+    v.field("huber_delta", huber_delta, "Huber threshold on intensity residuals [0..1]; also the inlier test", Range::above(0));
+    v.field("min_update_norm", min_update_norm, "a level stops when the update norm is below this", Range::at_least(0));
+    v.field("min_relative_decrease", min_relative_decrease, "a level stops when the error falls by less than this fraction", Range::at_least(0));
+    v.field("initial_lambda", initial_lambda, "LM damping at the start of each level (0: Gauss-Newton)", Range::at_least(0));
+    v.field("lambda_first", lambda_first, "damping set by a rejected step when it was 0 (relative to diag H)", Range::above(0));
+    v.field("lambda_up", lambda_up, "damping multiplier after a rejected step", Range::above(1));
+    v.field("lambda_down", lambda_down, "damping multiplier after an accepted step", Range::above_up_to(0, 1));
+    v.field("max_rejections", max_rejections, "consecutive rejected steps that end a level", Range::between(1, 1000));
+    v.field("min_inlier_ratio", min_inlier_ratio, "below this inlier ratio tracking is lost", Range::probability());
+    v.field("max_error", max_error, "above this mean Huber loss tracking is lost", Range::above(0));
+    v.field("min_pixels", min_pixels, "fewest usable pixels for a level to be solved", Range::at_least(1));
     v.field("brightness", brightness, "affine brightness (gain, bias) compensation");
-    v.field("min_gain", min_gain, "gain is clamped to [min_gain, 1/min_gain]");
-    v.field("threads", threads, "worker threads over pixel rows");
-    v.field("relocalisation_level", relocalisation_level, "finest pyramid level used by relocalisation");
+    v.field("min_gain", min_gain, "gain is clamped to [min_gain, 1/min_gain]", Range::above_up_to(0, 1));
+    v.field("threads", threads, "worker threads over pixel rows", Range::threads());
+    v.field("relocalisation_level", relocalisation_level, "finest pyramid level used by relocalisation", Range::between(0, 15));
   }
 };
 
