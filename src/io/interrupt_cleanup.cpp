@@ -1,0 +1,87 @@
+#include "io/interrupt_cleanup.h"
+
+#include <pthread.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <map>
+#include <mutex>
+#include <thread>
+
+namespace df {
+namespace fs = std::filesystem;
+namespace {
+
+// The process-wide registry (see the header for why it exists at all).
+struct Registry {
+  std::mutex mutex;
+  std::map<long, fs::path> paths;
+  long next_id = 0;
+};
+
+Registry& registry() {
+  static Registry r;  // constructed on first use; never destroyed before the waiting thread is
+  return r;
+}
+
+sigset_t cleanup_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
+  return set;
+}
+
+[[noreturn]] void cleanup_and_die(int sig) {
+  Registry& r = registry();
+  r.mutex.lock();  // kept: no output may be committed or registered any more
+  for (const auto& [id, path] : r.paths) {
+    // A writer may still be adding files while we remove, so try a few times.
+    for (int attempt = 0; attempt < 20; ++attempt) {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+      if (!fs::exists(path, ec)) break;
+    }
+  }
+  // End by the signal itself, so the exit status says how the program ended.
+  std::signal(sig, SIG_DFL);
+  sigset_t one;
+  sigemptyset(&one);
+  sigaddset(&one, sig);
+  pthread_sigmask(SIG_UNBLOCK, &one, nullptr);
+  std::raise(sig);
+  ::_exit(128 + sig);
+}
+
+}  // namespace
+
+void install_interrupt_cleanup() {
+  const sigset_t set = cleanup_signals();
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  registry();  // construct it before any signal can arrive
+  std::thread([set] {
+    int sig = 0;
+    while (sigwait(&set, &sig) != 0) {
+    }
+    cleanup_and_die(sig);
+  }).detach();
+}
+
+CleanupRegistration::CleanupRegistration(fs::path path) {
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  id_ = r.next_id++;
+  r.paths.emplace(id_, std::move(path));
+}
+
+CleanupRegistration::~CleanupRegistration() {
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  r.paths.erase(id_);
+}
+
+void CleanupRegistration::lock() { registry().mutex.lock(); }
+void CleanupRegistration::unlock() { registry().mutex.unlock(); }
+
+}  // namespace df
