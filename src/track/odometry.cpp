@@ -22,8 +22,19 @@ void Odometry::add_keyframe(const ImageF& gray, const ImageF& depth, const SE3d&
 
 Odometry::Step Odometry::add_frame(const ImageF& gray, const ImageF* depth) {
   Step step;
+  if (textured_fraction(gray, options_.min_gradient) < options_.min_textured_fraction) {
+    step.track.lost = true;
+    step.track.T_wc = T_wc_;
+    step.lost_reason = LostReason::kNoGradient;
+    return step;
+  }
   if (keyframes_.empty()) {
     if (!depth) throw std::invalid_argument("Odometry: the first frame needs depth");
+    if (valid_depth_pixels(*depth) < options_.tracker.min_pixels) {
+      step.track.lost = true;
+      step.lost_reason = LostReason::kNoDepth;
+      return step;
+    }
     add_keyframe(gray, *depth, SE3d());
     step.new_keyframe = true;
     step.track.lost = false;
@@ -48,6 +59,7 @@ Odometry::Step Odometry::add_frame(const ImageF& gray, const ImageF* depth) {
   }
   if (step.track.lost) {
     step.track.T_wc = T_wc_;  // keep the last good pose
+    step.lost_reason = LostReason::kTracking;
     return step;
   }
   T_wc_ = step.track.T_wc;
