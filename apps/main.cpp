@@ -11,9 +11,12 @@
 #include "apps/commands.h"
 #include "core/error.h"
 #include "io/config_file.h"
+#include "io/interrupt_cleanup.h"
 
 int main(int argc, char** argv) {
   using namespace df;
+  // First, before any thread exists: an interrupted run removes its unfinished output folders.
+  install_interrupt_cleanup();
   CLI::App app{"dfslam: dense monocular SLAM with a learned depth prior (DeepFactors), on the CPU"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "dfslam 0.1.0");
@@ -30,6 +33,7 @@ int main(int argc, char** argv) {
   app.parse_complete_callback([&] {
     spdlog::set_level(spdlog::level::from_str(log_level));
     if (!config_path.empty()) load_options_file(config_path, ctx.config);
+    check_option_ranges(ctx.config);  // the file's values are checked as read; this catches the defaults
   });
 
   app::register_config_command(app, ctx);
