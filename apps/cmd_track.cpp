@@ -1,6 +1,9 @@
 // `dfslam track DATASET --out traj.txt [--force]`: frame-to-keyframe dense visual odometry on any
 // dataset with depth (src/track/odometry.h), writing a TUM trajectory; then
 // `dfslam eval ate GT traj.txt` scores it. Options come from the configuration's `track` section.
+// Lost frames have no pose: they are left out of the trajectory (so no evaluation mistakes the
+// last good pose for a tracked one) and listed with their reason in OUT.lost.txt. A run that
+// tracks no frame beyond its first keyframe fails.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +12,7 @@
 
 #include "apps/commands.h"
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/open_sequence.h"
 #include "io/trajectory_file.h"
 #include "track/frame_preparer.h"
@@ -22,9 +26,13 @@ struct TrackArgs {
   bool force = false, quiet = false;
 };
 
+std::string lost_list_path(const std::string& out) { return out + ".lost.txt"; }
+
 void run_track(const TrackArgs& a, const Context& ctx) {
-  if (!a.force && std::filesystem::exists(a.out))
-    throw UsageError("--out: " + a.out + " exists (use --force to replace it)");
+  const Overwrite overwrite = a.force ? Overwrite::kYes : Overwrite::kNo;
+  if (a.out.empty()) throw UsageError("--out: the trajectory file name is empty");
+  check_output_file(a.out, overwrite);
+  check_output_file(lost_list_path(a.out), overwrite);
   const auto seq = open_sequence(a.dataset, ctx.config.io);
   if (!seq->is_indexed()) throw UsageError(a.dataset + ": dfslam track needs a dataset on disk");
   const Calibration& cal = seq->calibration();
@@ -33,32 +41,54 @@ void run_track(const TrackArgs& a, const Context& ctx) {
                      std::max(o.pyramid_levels, o.tracker.levels), cal.depth);
   Odometry vo(o, prep.camera());
   Trajectory trajectory;
-  int lost = 0, relocalised = 0;
+  std::string lost_list = "# frames dfslam track lost: no pose was estimated for them\n# timestamp reason\n";
+  int lost = 0, relocalised = 0, no_gradient = 0, with_depth = 0;
   double tracking_s = 0;
-  bool started = false;
   for (std::size_t i = 0; i < seq->size(); ++i) {
     const Frame f = seq->load(i);
     std::optional<ImageF> depth;
     if (f.depth) depth = prep.depth(*f.depth);
-    if (!started && !depth) continue;  // odometry starts at the first frame with depth
+    with_depth += depth.has_value();
+    if (!vo.started() && !depth) continue;  // odometry starts at the first frame with depth
     const ImageF gray = prep.gray(f.colour);
     const auto t0 = std::chrono::steady_clock::now();
     const Odometry::Step s = vo.add_frame(gray, depth ? &*depth : nullptr);
     tracking_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    started = true;
-    lost += s.track.lost;
     relocalised += s.relocalised;
-    trajectory.push_back({f.timestamp, s.track.T_wc});
-    if (!a.quiet && (i % 100 == 0))
-      std::fprintf(stderr, "frame %zu/%zu: inliers %.2f%s\n", i, seq->size(), s.track.inlier_ratio,
-                   s.track.lost ? " (lost)" : "");
+    if (s.track.lost) {
+      ++lost;
+      no_gradient += s.lost_reason == LostReason::kNoGradient;
+      char line[64];
+      std::snprintf(line, sizeof line, "%.6f ", f.timestamp);
+      lost_list += line + std::string(to_string(s.lost_reason)) + "\n";
+    } else {
+      trajectory.push_back({f.timestamp, s.track.T_wc});
+    }
+    if (!a.quiet && (i % 100 == 0 || (s.track.lost && lost <= 3)))
+      std::fprintf(stderr, "frame %zu/%zu: inliers %.2f%s%s%s\n", i, seq->size(), s.track.inlier_ratio,
+                   s.track.lost ? " (lost: " : "", to_string(s.lost_reason), s.track.lost ? ")" : "");
   }
-  if (trajectory.empty()) throw InputError(a.dataset, "has no frame with depth: dfslam track needs depth");
-  write_tum_trajectory(a.out, trajectory, a.force ? Overwrite::kYes : Overwrite::kNo);
-  std::printf("tracked %zu frames, %d keyframes, %d lost, %d relocalised; %.1f frames/s (tracking and "
-              "keyframes, without loading and rectifying); trajectory written to %s\n",
-              trajectory.size(), vo.num_keyframes(), lost, relocalised, trajectory.size() / std::max(tracking_s, 1e-9),
-              a.out.c_str());
+  if (with_depth == 0) throw InputError(a.dataset, "has no frame with depth: dfslam track needs depth");
+  // The first keyframe is the origin, "tracked" by definition; a run needs one frame tracked against it.
+  if (trajectory.size() < 2 && seq->size() > 1)
+    throw InputError(a.dataset, "tracked no frame: " + std::to_string(lost) + " of " + std::to_string(seq->size()) +
+                                    " frames lost (" + std::to_string(no_gradient) + " without image gradient" +
+                                    (vo.started() ? "" : "; no frame had enough valid depth and gradient to start") +
+                                    "); nothing written");
+  write_tum_trajectory(a.out, trajectory, overwrite);
+  std::error_code ec;
+  if (lost > 0)
+    write_file_atomic(lost_list_path(a.out), lost_list, overwrite);
+  else if (a.force)
+    std::filesystem::remove(lost_list_path(a.out), ec);  // a stale list would describe another run
+  if (no_gradient > 0)
+    std::fprintf(stderr, "dfslam: warning: %d frames had no usable image gradient (black or blank) and were not tracked\n",
+                 no_gradient);
+  std::printf("tracked %zu frames, %d keyframes, %d lost (%d without image gradient), %d relocalised; %.1f frames/s "
+              "(tracking and keyframes, without loading and rectifying); trajectory written to %s%s%s\n",
+              trajectory.size(), vo.num_keyframes(), lost, no_gradient, relocalised,
+              (trajectory.size() + lost) / std::max(tracking_s, 1e-9), a.out.c_str(),
+              lost > 0 ? " (lost frames left out, listed in " : "", lost > 0 ? (lost_list_path(a.out) + ")").c_str() : "");
 }
 
 }  // namespace
