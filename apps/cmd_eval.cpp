@@ -18,6 +18,7 @@
 #include "eval/depth_metrics.h"
 #include "eval/rpe.h"
 #include "eval/trajectory_plot.h"
+#include "io/atomic_file.h"
 #include "io/depth_png.h"
 #include "io/trajectory_file.h"
 
@@ -76,6 +77,18 @@ void print_statistics(const ErrorStatistics& s, const char* unit) {
   for (const auto& [name, value] : rows) std::printf("  %-8s %12s %s\n", name, fixed(value).c_str(), unit);
 }
 
+/// Runs an evaluation; an error that names no file is about the pairing of the two files, so it
+/// is given the estimate's name.
+template <typename F>
+auto naming_estimate(const EvalArgs& a, F&& evaluate) {
+  try {
+    return evaluate();
+  } catch (const InputError& e) {
+    if (!e.file().empty()) throw;
+    throw InputError(a.est, std::string(e.what()) + " (ground truth " + a.gt + ")");
+  }
+}
+
 /// The trajectory options shared by ate and rpe, with the configuration as defaults.
 void add_trajectory_options(CLI::App* cmd, EvalArgs& a, Overrides& given) {
   cmd->add_option("GT", a.gt, "ground-truth trajectory file")->required();
@@ -124,12 +137,11 @@ void run_ate(const EvalOptions& config, const EvalArgs& a, const Overrides& give
     o.max_time_difference = a.max_diff;
   }
   validate(o);
-  if (!a.plot.empty() && !a.force && fs::exists(a.plot))
-    throw InputError(a.plot, "exists already; not overwriting it (choose another name, or pass --force)");
+  if (given.given("--plot")) check_output_file(a.plot, a.force ? Overwrite::kYes : Overwrite::kNo);
 
   const Trajectory gt = read_trajectory(a.gt, a.format);
   const Trajectory est = read_trajectory(a.est, a.format);
-  const AteResult r = evaluate_ate(gt, est, o);
+  const AteResult r = naming_estimate(a, [&] { return evaluate_ate(gt, est, o); });
   if (!a.plot.empty()) {
     const std::string title =
         "ATE: " + fs::path(a.est).filename().string() + " vs " + fs::path(a.gt).filename().string();
@@ -175,7 +187,15 @@ void run_rpe(const EvalOptions& config, const EvalArgs& a, const Overrides& give
   validate(o);
   const Trajectory gt = read_trajectory(a.gt, a.format);
   const Trajectory est = read_trajectory(a.est, a.format);
-  const RpeResult r = evaluate_rpe(gt, est, o);
+  const RpeResult r = naming_estimate(a, [&] { return evaluate_rpe(gt, est, o); });
+  // No pair is no measurement, not a zero error.
+  if (r.translational.count == 0) {
+    const double span = o.rpe_delta_unit == "f" ? static_cast<double>(est.size() - 1)
+                                                : est.back().timestamp - est.front().timestamp;
+    throw InputError(a.est, "no pose pair is " + fixed(o.rpe_delta, 3) + " " + o.rpe_delta_unit +
+                                " apart (the estimate spans " + fixed(span, 3) + " " + o.rpe_delta_unit +
+                                "); nothing to evaluate: use a smaller --delta");
+  }
 
   if (a.json) {
     json j = {{"command", "rpe"}, {"ground_truth", a.gt}, {"estimate", a.est}};
@@ -276,6 +296,9 @@ void run_depth(const EvalOptions& config, const EvalArgs& a, const Overrides& gi
     per_image.push_back(compute_depth_metrics(gt, est, o));
   }
   const DepthMetricsSummary s = summarize(per_image);
+  if (s.images == 0)
+    throw InputError(a.est, "no image could be evaluated: none of the " + std::to_string(pairs.size()) +
+                                " pairs has a pixel with valid ground truth (within the depth limits) and an estimate");
 
   if (a.json) {
     json j = {{"command", "depth"}, {"ground_truth", a.gt}, {"estimate", a.est}};
@@ -328,7 +351,7 @@ void register_eval_command(CLI::App& root, Context& ctx) {
         cmd->add_option("--align", a->align, "se3 (Horn, as TUM), sim3 (with scale) or none (config eval.alignment)"));
     given->add(cmd->add_option("--max-diff", a->max_diff,
                                "[s] largest time difference paired, > 0 (config eval.max_time_difference)"));
-    cmd->add_option("--plot", a->plot, "write a PNG plot of the aligned trajectories and the error over time");
+    given->add(cmd->add_option("--plot", a->plot, "write a PNG plot of the aligned trajectories and the error over time"));
     cmd->add_flag("--force", a->force, "replace an existing plot file");
     cmd->callback([&ctx, a, given] { run_ate(ctx.config.eval, *a, *given); });
   }
