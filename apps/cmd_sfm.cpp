@@ -28,7 +28,7 @@ struct SfmArgs {
   int keyframes = 4, stride = 6, first = 0;
   std::vector<std::string> sets = {"pho", "pho+rep", "pho+geo", "all"};
   double lambda = 1e-2;
-  bool force = false;
+  bool force = false, json_given = false;
 };
 
 /// The keyframes of the experiment, rectified onto the network camera; `best` selects the
@@ -77,6 +77,7 @@ LoadedKeyframes load_keyframes(Context& ctx, const SfmArgs& a, const net::DepthN
 void sfm_command(Context& ctx, const SfmArgs& a, std::FILE* out) {
   std::vector<unsigned> sets;
   for (const std::string& s : a.sets) sets.push_back(parse_sfm_factor_set(s));
+  if (!a.json.empty() || a.json_given) check_output_file(a.json, a.force ? Overwrite::kYes : Overwrite::kNo);
   net::NetOptions no = ctx.config.net;
   if (!a.model.empty()) no.model = a.model;
   const net::DepthNet dn = net::DepthNet::load(no.model, no);
@@ -134,13 +135,16 @@ void register_sfm_command(CLI::App& root, Context& ctx) {
       ->required();
   cmd->add_option("--model", a->model, "network model folder (default net.model)");
   cmd->add_option("--keyframes", a->keyframes, "number of keyframes")->check(CLI::Range(2, 64));
-  cmd->add_option("--stride", a->stride, "frames (with depth and ground truth) between keyframes")->check(CLI::PositiveNumber);
-  cmd->add_option("--first", a->first, "first keyframe's position among those frames")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--stride", a->stride, "frames (with depth and ground truth) between keyframes")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--first", a->first, "first keyframe's position among those frames")->check(CLI::Range(0, 100000000));
   cmd->add_option("--factors", a->sets, "factor sets to run: pho, rep, geo joined by +, or all")->delimiter(',');
   cmd->add_option("--lambda", a->lambda, "code regulariser of the best-code fit");
   cmd->add_option("--json", a->json, "also write the results as JSON here");
   cmd->add_flag("--force", a->force, "replace an existing --json file");
-  cmd->callback([&ctx, a] { sfm_command(ctx, *a, stdout); });
+  cmd->callback([&ctx, a, cmd] {
+    a->json_given = cmd->count("--json") > 0;
+    sfm_command(ctx, *a, stdout);
+  });
 }
 
 }  // namespace df::app

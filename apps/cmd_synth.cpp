@@ -20,6 +20,7 @@
 #include "apps/commands.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/atomic_folder.h"
 #include "io/calibration_file.h"
 #include "io/config_file.h"
 #include "io/image_file.h"
@@ -97,8 +98,18 @@ synth::SynthOptions options_with_threads(const Context& ctx, int threads) {
   return o;
 }
 
+/// The output folder of a synth command, written all-or-nothing (io/atomic_folder.h): an
+/// interrupted run leaves nothing under DIR, and --force replaces DIR, at the end, only when it
+/// holds output of dfslam synth (`marker` is the file that every such output has).
+std::unique_ptr<AtomicFolder> output_folder(const std::string& dir, bool force, const char* marker) {
+  const std::string m = marker;
+  return std::make_unique<AtomicFolder>(dir, force ? Overwrite::kYes : Overwrite::kNo,
+                                        [m](const fs::path& p) { return fs::exists(p / m); });
+}
+
 void add_common(CLI::App* cmd, int& threads, bool& force, bool& quiet) {
-  cmd->add_option("--threads", threads, "rendering threads (default synth.render.threads; 0: all); output is identical for any count");
+  cmd->add_option("--threads", threads, "rendering threads (default synth.render.threads; 0: all); output is identical for any count")
+      ->check(CLI::Range(0, kMaxThreads));
   cmd->add_flag("--force", force, "replace an existing output made by dfslam synth");
   cmd->add_flag("--quiet", quiet, "no progress on stderr");
 }
@@ -134,8 +145,10 @@ void run_sequence(Context& ctx, SequenceArgs& a, CLI::App* cmd) {
   Progress progress(a.quiet);
   progress.start(spec.scene + "/" + spec.motion);
   const auto start = Clock::now();
-  const synth::SequenceStats s = synth::generate_sequence(spec, options, a.out, a.force,
+  const auto folder = output_folder(a.out, a.force, synth::kDescriptionFile);
+  const synth::SequenceStats s = synth::generate_sequence(spec, options, folder->str(), false,
                                                           [&](int done, int total) { progress.update(done, total); });
+  folder->commit();
   progress.end();
   std::printf("wrote %s: %d frames %s (%s scene, seed %d; %s motion) in %.1f s (scene %.1f s), %s\n", a.out.c_str(),
               s.frames, spec.size.c_str(), spec.scene.c_str(), spec.seed, spec.motion.c_str(), since(start),
@@ -172,8 +185,9 @@ void run_suite(Context& ctx, const SuiteArgs& a) {
   const synth::SynthOptions options = options_with_threads(ctx, a.threads);
   Progress progress(a.quiet);
   const auto start = Clock::now();
+  const auto folder = output_folder(a.out, a.force, "suite.txt");
   const std::vector<synth::SequenceStats> stats = synth::generate_suite(
-      entries, options, a.out, a.force,
+      entries, options, folder->str(), false,
       [&](int i, int n, const synth::SuiteEntry& e) {
         progress.start("[" + std::to_string(i + 1) + "/" + std::to_string(n) + "] " + e.name);
       },
@@ -181,6 +195,7 @@ void run_suite(Context& ctx, const SuiteArgs& a) {
         progress.update(done, all);
         if (done == all) progress.end();
       });
+  folder->commit();
   std::size_t bytes = 0;
   int frames = 0;
   for (const synth::SequenceStats& s : stats) bytes += s.bytes, frames += s.frames;
@@ -203,8 +218,10 @@ void run_training(Context& ctx, const TrainingArgs& a) {
   Progress progress(a.quiet);
   progress.start("training");
   const auto start = Clock::now();
+  const auto folder = output_folder(a.out, a.force, "clips.txt");
   const synth::TrainingStats s = synth::generate_training_set(
-      a.t, options, a.out, a.force, {}, [&](int done, int total) { progress.update(done, total); });
+      a.t, options, folder->str(), false, {}, [&](int done, int total) { progress.update(done, total); });
+  folder->commit();
   progress.end();
   std::printf("wrote the training set to %s: %d clips over %d scenes, %d frames %s in %.1f s, %s (index: clips.txt)\n",
               a.out.c_str(), s.clips, s.scenes, s.frames, a.t.size.c_str(), since(start), megabytes(s.bytes).c_str());
@@ -220,6 +237,7 @@ struct SheetArgs {
 
 void run_sheet(Context& ctx, SheetArgs& a) {
   a.o.depth = !a.no_depth;
+  check_output_file(a.out, a.force ? Overwrite::kYes : Overwrite::kNo);
   const std::vector<std::string> seqs = synth::find_sequences(a.folder);
   const ImageRgb8 sheet = synth::make_contact_sheet(seqs, a.o, ctx.config.io);
   write_png(a.out, sheet, a.force ? Overwrite::kYes : Overwrite::kNo);
@@ -235,6 +253,7 @@ struct MeshArgs {
 };
 
 void run_mesh(Context& ctx, const MeshArgs& a) {
+  if (a.out.empty()) throw UsageError("synth mesh: --out: the folder name is empty");
   const synth::TriangleMesh mesh = synth::read_ply_mesh(a.mesh);
   const CameraModel camera = read_calibration_file(a.calib);
   if (!camera.distortion.is_identity())
@@ -243,8 +262,9 @@ void run_mesh(Context& ctx, const MeshArgs& a) {
   if (poses.empty()) throw InputError(a.poses, "holds no poses");
   const int threads = a.threads >= 0 ? a.threads : ctx.config.synth.render.threads;
   const synth::MeshRenderer renderer(mesh);
-  synth::prepare_output_folder(a.out, a.force);
-  synth::SequenceWriter writer(a.out, "dfslam synth mesh: " + fs::path(a.mesh).filename().string());
+  const auto folder = output_folder(a.out, a.force, synth::kDescriptionFile);
+  synth::prepare_output_folder(folder->str(), false);
+  synth::SequenceWriter writer(folder->str(), "dfslam synth mesh: " + fs::path(a.mesh).filename().string());
   Progress progress(a.quiet);
   progress.start("mesh");
   const auto start = Clock::now();
@@ -261,6 +281,7 @@ void run_mesh(Context& ctx, const MeshArgs& a) {
                                   std::to_string(mesh.triangles.size()) + " triangles)\n# poses: " + a.poses +
                                   "\n# calibration: " + a.calib + "\n";
   writer.finish(poses, camera, description);
+  folder->commit();
   std::printf("wrote %s: %zu frames %dx%d rendered from %s in %.1f s, %s\n", a.out.c_str(), poses.size(),
               camera.pinhole.width, camera.pinhole.height, a.mesh.c_str(), since(start),
               megabytes(writer.bytes_written()).c_str());
@@ -274,7 +295,7 @@ void register_synth_command(CLI::App& root, Context& ctx) {
   cmd->add_option("--scene", seq->spec.scene, "office, living_room, corridor, tabletop, textured_wall or low_texture")
       ->capture_default_str();
   cmd->add_option("--motion", seq->spec.motion, "xyz, rpy, 360, desk, loop, fast or tour")->capture_default_str();
-  cmd->add_option("--frames", seq->spec.frames, "number of frames")->capture_default_str();
+  cmd->add_option("--frames", seq->spec.frames, "number of frames")->capture_default_str()->check(CLI::Range(1, 10000000));
   cmd->add_option("--seed", seq->spec.seed, "scene seed (>= 0)")->capture_default_str();
   cmd->add_option("--trajectory-seed", seq->spec.trajectory_seed, "trajectory seed (default: the scene seed)");
   cmd->add_option("--size", seq->spec.size, "image size WIDTHxHEIGHT")->capture_default_str();

@@ -223,6 +223,20 @@ TrainStats train_on_frames(std::vector<TrainingFrame> train_frames, std::vector<
   return last;
 }
 
+int checkpoint_iteration(const std::string& out_dir) {
+  const std::string ckpt = out_dir + "/checkpoint.pt";
+  if (!fs::exists(ckpt)) return -1;
+  try {
+    torch::serialize::InputArchive a;
+    a.load_from(ckpt, torch::Device(torch::kCPU));
+    torch::Tensor t;
+    a.read("iteration", t);
+    return static_cast<int>(t.item<int64_t>());
+  } catch (const c10::Error& e) {
+    throw InputError(ckpt, std::string("cannot read the checkpoint: ") + std::string(e.what()).substr(0, 200));
+  }
+}
+
 TrainStats train(const std::vector<std::string>& train_paths, const std::vector<std::string>& val_paths,
                  const std::string& out_dir, NetConfig config, const TrainOptions& o, const IoOptions& io) {
   std::vector<std::string> train_sets, val_sets;
