@@ -14,7 +14,7 @@ namespace {
 
 // The process-wide registry (see the header for why it exists at all).
 struct Registry {
-  std::mutex mutex;
+  std::recursive_mutex mutex;  // recursive: a registration may be made inside without_interruption()
   std::map<long, fs::path> paths;
   long next_id = 0;
 };
@@ -70,14 +70,14 @@ void install_interrupt_cleanup() {
 
 CleanupRegistration::CleanupRegistration(fs::path path) {
   Registry& r = registry();
-  std::lock_guard<std::mutex> lock(r.mutex);
+  std::lock_guard<std::recursive_mutex> lock(r.mutex);
   id_ = r.next_id++;
   r.paths.emplace(id_, std::move(path));
 }
 
 CleanupRegistration::~CleanupRegistration() {
   Registry& r = registry();
-  std::lock_guard<std::mutex> lock(r.mutex);
+  std::lock_guard<std::recursive_mutex> lock(r.mutex);
   r.paths.erase(id_);
 }
 
