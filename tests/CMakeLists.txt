@@ -1,4 +1,4 @@
-foreach(module core io eval synth net features track graph factors slam viz apps)
+foreach(module core io eval synth net features track graph factors slam viz apps cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

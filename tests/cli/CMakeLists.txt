@@ -1,0 +1,9 @@
+# The fault matrix: every command of the built `dfslam` program run on bad input and interrupted,
+# asserting exit codes, messages that name the file or key, and that nothing is left half-written
+# or overwritten. The tests spawn the program; its path comes in as DFSLAM_PROGRAM.
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+dfslam_test(cli SOURCES ${test_sources} DEPS df::io df::core)
+target_compile_definitions(test_cli PRIVATE DFSLAM_PROGRAM="$<TARGET_FILE:dfslam>"
+                                            DFSLAM_CLI_FIXTURES="${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_dependencies(test_cli dfslam)
