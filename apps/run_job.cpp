@@ -4,12 +4,13 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <optional>
 #include <system_error>
 
 #include "core/error.h"
+#include "io/atomic_folder.h"
+#include "io/interrupt_cleanup.h"
 #include "io/open_sequence.h"
 #include "net/depth_net.h"
 #include "slam/frame.h"
@@ -22,85 +23,17 @@ namespace df::app {
 namespace {
 namespace fs = std::filesystem;
 
-// The one process-wide flag: a signal handler can only reach a global, and it only asks the run
-// loop to stop; everything else stays in the run's own objects.
-std::atomic<bool> g_stop_requested{false};
-extern "C" void request_stop(int) { g_stop_requested.store(true); }
-
-/// Installs SIGINT / SIGTERM handlers for the lifetime of a run, restoring the old ones after.
-class StopOnSignal {
- public:
-  StopOnSignal() {
-    g_stop_requested.store(false);
-    old_int_ = std::signal(SIGINT, request_stop);
-    old_term_ = std::signal(SIGTERM, request_stop);
-  }
-  ~StopOnSignal() {
-    std::signal(SIGINT, old_int_);
-    std::signal(SIGTERM, old_term_);
-  }
-
- private:
-  void (*old_int_)(int);
-  void (*old_term_)(int);
-};
-
 /// A folder that `dfslam run` wrote (it may be replaced with --force); anything else is the user's.
 bool is_run_output(const fs::path& p) {
   std::error_code ec;
-  return fs::is_directory(p, ec) && (fs::exists(p / "summary.json", ec) || fs::is_empty(p, ec));
+  return fs::exists(p / "summary.json", ec) && fs::exists(p / "trajectory.txt", ec);
 }
-
-/// The output folder is built in a sibling staging folder and renamed into place at the end.
-class StagedFolder {
- public:
-  StagedFolder(const std::string& out, bool force) : target_(out) {
-    if (out.empty()) throw UsageError("--out: an empty path");
-    std::error_code ec;
-    if (fs::exists(target_, ec)) {
-      if (!force) throw UsageError("--out: " + out + " exists (use --force to replace it)");
-      if (!is_run_output(target_))
-        throw UsageError("--out: " + out + " exists and is not the output of dfslam run; not replacing it even with --force");
-    }
-    fs::path parent = target_.parent_path();
-    if (parent.empty()) parent = ".";
-    if (!fs::is_directory(parent, ec)) throw InputError(out, "its folder " + parent.string() + " does not exist");
-    staging_ = parent / (target_.filename().string() + ".partial-" + std::to_string(::getpid()));
-    fs::remove_all(staging_, ec);
-    if (!fs::create_directory(staging_, ec))
-      throw InputError(out, "cannot create the staging folder " + staging_.string() + ": " + ec.message());
-  }
-  ~StagedFolder() {
-    std::error_code ec;
-    if (!committed_) fs::remove_all(staging_, ec);
-  }
-  const fs::path& path() const { return staging_; }
-  void commit() {
-    std::error_code ec;
-    fs::path old;
-    if (fs::exists(target_, ec)) {
-      old = target_.string() + ".old-" + std::to_string(::getpid());
-      fs::rename(target_, old, ec);
-      if (ec) throw InputError(target_.string(), "cannot move the previous output aside: " + ec.message());
-    }
-    fs::rename(staging_, target_, ec);
-    if (ec) {
-      if (!old.empty()) fs::rename(old, target_);
-      throw InputError(target_.string(), "cannot rename the finished output into place: " + ec.message());
-    }
-    committed_ = true;
-    if (!old.empty()) fs::remove_all(old, ec);
-  }
-
- private:
-  fs::path target_, staging_;
-  bool committed_ = false;
-};
 
 }  // namespace
 
 RunResult run_slam(Context& ctx, const RunArgs& a) {
-  StagedFolder staged(a.out, a.force);
+  if (a.out.empty()) throw UsageError("--out: an empty path");
+  AtomicFolder staged(a.out, a.force ? Overwrite::kYes : Overwrite::kNo, is_run_output);
   std::optional<DatasetKind> kind;
   if (!a.kind.empty()) kind = dataset_kind_from_string(a.kind);
   std::optional<std::string> calib;
@@ -127,8 +60,9 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   rs.realtime = a.realtime || seq->is_live();
   rs.first_frame = a.first;
   rs.max_frames = a.max_frames;
-  rs.stop = &g_stop_requested;
-  StopOnSignal signals;
+  std::atomic<bool> stop{false};
+  rs.stop = &stop;
+  const GracefulStop graceful(stop);  // SIGINT / SIGTERM: stop, then write the outputs so far
   const bool tty = ::isatty(STDERR_FILENO);
   auto progress = [&](const RunProgress& p) {
     if (a.quiet) return;

@@ -24,9 +24,11 @@ struct GraphOptions {
 
   /// [m, rad combined as the norm of (υ, ω)] a pose is relinearised once its estimate has moved
   /// this far (tangent norm) from its linearisation point; 0 relinearises on any move (batch LM).
-  double relinearize_threshold_pose = 1e-3;
+  /// 5e-3 and 5e-2 rather than 1e-3 and 1e-2: on a generated 150-frame loop `dfslam run` spent a
+  /// third of the linearisation time at the same ATE and depth error (docs/slam.md).
+  double relinearize_threshold_pose = 5e-3;
   /// [vector units, e.g. code units] the same for real vectors (codes, points).
-  double relinearize_threshold_vector = 1e-2;
+  double relinearize_threshold_vector = 5e-2;
 
   /// Levenberg–Marquardt: initial damping λ of each update (H + λ·diag(H)).
   double lm_initial_lambda = 1e-5;

@@ -17,6 +17,7 @@ struct Registry {
   std::recursive_mutex mutex;  // recursive: a registration may be made inside without_interruption()
   std::map<long, fs::path> paths;
   long next_id = 0;
+  std::atomic<bool>* stop = nullptr;  // a GracefulStop's flag
 };
 
 Registry& registry() {
@@ -61,11 +62,33 @@ void install_interrupt_cleanup() {
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   registry();  // construct it before any signal can arrive
   std::thread([set] {
-    int sig = 0;
-    while (sigwait(&set, &sig) != 0) {
+    for (;;) {
+      int sig = 0;
+      while (sigwait(&set, &sig) != 0) {
+      }
+      {
+        Registry& r = registry();
+        std::lock_guard<std::recursive_mutex> lock(r.mutex);
+        if (r.stop && !r.stop->load()) {
+          r.stop->store(true);  // the first signal asks the work to stop; a second one ends it
+          continue;
+        }
+      }
+      cleanup_and_die(sig);
     }
-    cleanup_and_die(sig);
   }).detach();
+}
+
+GracefulStop::GracefulStop(std::atomic<bool>& flag) {
+  Registry& r = registry();
+  std::lock_guard<std::recursive_mutex> lock(r.mutex);
+  r.stop = &flag;
+}
+
+GracefulStop::~GracefulStop() {
+  Registry& r = registry();
+  std::lock_guard<std::recursive_mutex> lock(r.mutex);
+  r.stop = nullptr;
 }
 
 CleanupRegistration::CleanupRegistration(fs::path path) {

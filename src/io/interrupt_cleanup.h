@@ -10,6 +10,7 @@
 // nothing else. Without install_interrupt_cleanup() (tests, other programs) registering is
 // harmless and a signal ends the process as usual; stale temporaries are then removed by the
 // next AtomicFolder for the same target (they carry the dead process's id).
+#include <atomic>
 #include <filesystem>
 
 namespace df {
@@ -18,6 +19,17 @@ namespace df {
 /// thread (threads inherit the mask) and waits for them on a thread of its own, which does the
 /// cleanup with ordinary code rather than inside a signal handler.
 void install_interrupt_cleanup();
+
+/// While one lives, the first SIGINT / SIGTERM / SIGHUP only sets `flag` (the work then stops by
+/// itself and finishes properly, e.g. `dfslam run` writes the outputs of the frames so far); a
+/// second signal ends the program as usual, with the cleanup. One at a time.
+class GracefulStop {
+ public:
+  explicit GracefulStop(std::atomic<bool>& flag);
+  ~GracefulStop();
+  GracefulStop(const GracefulStop&) = delete;
+  GracefulStop& operator=(const GracefulStop&) = delete;
+};
 
 /// A path removed (recursively) if the program is interrupted while the registration lives.
 class CleanupRegistration {

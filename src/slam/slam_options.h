@@ -16,11 +16,11 @@ struct KeyframeSelectionOptions {
   double max_rotation_deg = 10;        ///< [deg] rotation from the keyframe beyond which: a new keyframe
   int min_frames_between = 2;          ///< frames tracked at least between two keyframes
   void visit(OptionsVisitor& v) {
-    v.field("min_inlier_ratio", min_inlier_ratio, "tracking inlier ratio below which a new keyframe is made");
+    v.field("min_inlier_ratio", min_inlier_ratio, "tracking inlier ratio below which a new keyframe is made", Range::probability());
     v.field("max_translation_ratio", max_translation_ratio,
-            "translation from the keyframe over its median depth beyond which a new keyframe is made");
-    v.field("max_rotation_deg", max_rotation_deg, "rotation from the keyframe [deg] beyond which a new keyframe is made");
-    v.field("min_frames_between", min_frames_between, "fewest tracked frames between two keyframes");
+            "translation from the keyframe over its median depth beyond which a new keyframe is made", Range::above(0));
+    v.field("max_rotation_deg", max_rotation_deg, "rotation from the keyframe [deg] beyond which a new keyframe is made", Range::above_up_to(0, 180));
+    v.field("min_frames_between", min_frames_between, "fewest tracked frames between two keyframes", Range::between(0, 1000));
   }
 };
 
@@ -52,24 +52,24 @@ struct MappingOptions {
   int queue_capacity = 8;       ///< realtime mode: keyframes/one-way frames waiting for the mapper at most
   void visit(OptionsVisitor& v) {
     v.field("factors", factors, "factors between keyframes: pho, pho+rep, pho+geo or all");
-    v.field("connections", connections, "a new keyframe is connected to the last N keyframes");
-    v.field("coarsest_level", coarsest_level, "photometric factors of a new pair start at this pyramid level");
-    v.field("steps_per_level", steps_per_level, "mapping steps before a pair's photometric factor moves one level finer");
-    v.field("iterations_per_step", iterations_per_step, "solver iterations per mapping step");
-    v.field("iterations_new_keyframe", iterations_new_keyframe, "offline: solver iterations after a new keyframe");
+    v.field("connections", connections, "a new keyframe is connected to the last N keyframes", Range::between(1, 100));
+    v.field("coarsest_level", coarsest_level, "photometric factors of a new pair start at this pyramid level", Range::between(0, 16));
+    v.field("steps_per_level", steps_per_level, "mapping steps before a pair's photometric factor moves one level finer", Range::between(1, 1000));
+    v.field("iterations_per_step", iterations_per_step, "solver iterations per mapping step", Range::between(1, 1000));
+    v.field("iterations_new_keyframe", iterations_new_keyframe, "offline: solver iterations after a new keyframe", Range::between(1, 1000));
     v.field("converged_relative_decrease", converged_relative_decrease,
-            "a mapping step gaining less than this share of the error means converged");
+            "a mapping step gaining less than this share of the error means converged", Range::between(0, 1));
     v.field("prior_on_prediction", prior_on_prediction, "centre code priors on the predicted code (else zero)");
-    v.field("one_way_every", one_way_every, "every n-th tracked non-keyframe becomes a one-way frame (0: none)");
-    v.field("one_way_level", one_way_level, "pyramid level of one-way frames' photometric factors");
-    v.field("one_way_lifetime", one_way_lifetime, "mapping steps before a one-way frame is marginalised");
-    v.field("active_window", active_window, "local loop closure considers the last N keyframes");
-    v.field("loop_max_translation_ratio", loop_max_translation_ratio, "local loop: translation / median depth below this");
-    v.field("loop_max_rotation_deg", loop_max_rotation_deg, "local loop: rotation below this [deg]");
-    v.field("loop_min_inlier_ratio", loop_min_inlier_ratio, "local loop: tracking inlier ratio needed to accept");
-    v.field("snapshot_code_change", snapshot_code_change, "rebuild a keyframe's tracking problem when its code moved this far");
-    v.field("snapshot_pose_change", snapshot_pose_change, "... or its pose (tangent norm)");
-    v.field("queue_capacity", queue_capacity, "realtime: mapping jobs waiting at most");
+    v.field("one_way_every", one_way_every, "every n-th tracked non-keyframe becomes a one-way frame (0: none)", Range::between(0, 1000));
+    v.field("one_way_level", one_way_level, "pyramid level of one-way frames' photometric factors", Range::between(0, 16));
+    v.field("one_way_lifetime", one_way_lifetime, "mapping steps before a one-way frame is marginalised", Range::between(0, 1000));
+    v.field("active_window", active_window, "local loop closure considers the last N keyframes", Range::between(1, 1000));
+    v.field("loop_max_translation_ratio", loop_max_translation_ratio, "local loop: translation / median depth below this", Range::at_least(0));
+    v.field("loop_max_rotation_deg", loop_max_rotation_deg, "local loop: rotation below this [deg]", Range::between(0, 180));
+    v.field("loop_min_inlier_ratio", loop_min_inlier_ratio, "local loop: tracking inlier ratio needed to accept", Range::probability());
+    v.field("snapshot_code_change", snapshot_code_change, "rebuild a keyframe's tracking problem when its code moved this far", Range::at_least(0));
+    v.field("snapshot_pose_change", snapshot_pose_change, "... or its pose (tangent norm)", Range::at_least(0));
+    v.field("queue_capacity", queue_capacity, "realtime: mapping jobs waiting at most", Range::between(1, 10000));
   }
 };
 
@@ -90,11 +90,11 @@ struct FrontEndOptions {
     v.field("rotation_hypothesis_deg", rotation_hypothesis_deg,
             "rotation hypotheses tried when tracking is lost [deg]; 0: none");
     v.field("max_rotation_step_deg", max_rotation_step_deg,
-            "a tracked rotation step above this [deg] is checked against the other starts");
+            "a tracked rotation step above this [deg] is checked against the other starts", Range::above_up_to(0, 180));
     v.field("relocalisation_candidates", relocalisation_candidates,
-            "keyframes whose coarse relocalisation is refined at full resolution");
+            "keyframes whose coarse relocalisation is refined at full resolution", Range::between(1, 1000));
     v.field("relocalisation_min_inlier_ratio", relocalisation_min_inlier_ratio,
-            "inlier ratio a relocalised pose needs at full resolution");
+            "inlier ratio a relocalised pose needs at full resolution", Range::probability());
   }
 };
 
@@ -105,9 +105,9 @@ struct OutputOptions {
   /// confidence = exp(−(σ_d / d) / confidence_scale): 0.37 at this relative standard deviation
   double confidence_scale = 0.1;
   void visit(OptionsVisitor& v) {
-    v.field("cloud_stride", cloud_stride, "map.ply takes every n-th pixel of each keyframe, >= 1");
-    v.field("max_relative_sigma", max_relative_sigma, "map.ply leaves out points with sigma_d / d above this");
-    v.field("confidence_scale", confidence_scale, "confidence = exp(-(sigma_d / d) / this)");
+    v.field("cloud_stride", cloud_stride, "map.ply takes every n-th pixel of each keyframe, >= 1", Range::between(1, 1000));
+    v.field("max_relative_sigma", max_relative_sigma, "map.ply leaves out points with sigma_d / d above this", Range::above(0));
+    v.field("confidence_scale", confidence_scale, "confidence = exp(-(sigma_d / d) / this)", Range::above(0));
   }
 };
 

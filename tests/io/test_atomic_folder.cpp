@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "io/io_test_util.h"
+#include "io_test_util.h"
 
 namespace df {
 namespace {
