@@ -17,7 +17,7 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 std::string render_bar_plot_png(const std::vector<Bar>& bars, const std::string& title, const std::string& y_label) {
   const int n = std::max<int>(1, static_cast<int>(bars.size()));
-  const int width = std::max(420, kLeft + kRight + n * (kBarWidth + kGap));
+  const int width = std::max(640, kLeft + kRight + n * (kBarWidth + kGap));
   cv::Mat img(kTop + kPlotHeight + kBottom, width, CV_8UC3, cv::Scalar(255, 255, 255));
   double top = 0;
   for (const Bar& b : bars)
