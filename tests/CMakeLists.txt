@@ -1,4 +1,4 @@
-foreach(module core io eval synth net features track graph factors place slam viz apps)
+foreach(module core io eval synth net features track graph factors place slam viz apps bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -1,0 +1,117 @@
+// The suite parser: good files give the entries, bad ones an InputError naming the file, the
+// line and what is wrong.
+#include <gtest/gtest.h>
+
+#include "apps/bench/suite.h"
+#include "core/error.h"
+
+namespace df::bench {
+namespace {
+
+const char* kGood = R"(name: t
+data_root: /data
+tables: {depth: full, trajectory: fast}
+sequences:
+  - name: wall
+    synth: {scene: textured_wall, motion: xyz, frames: 30, seed: 3}
+  - name: desk
+    dataset: tum/fr1_desk
+    kind: tum
+    paper: tum/fr1_desk
+    hz: 30
+    max_frames: 100
+configurations:
+  - name: fast
+    factors: pho+rep
+  - name: full
+    factors: all
+    connections: 2
+    options: {slam: {mapping: {coarsest_level: 1}}}
+)";
+
+TEST(SuiteParser, ReadsSequencesAndConfigurations) {
+  const Suite s = parse_suite(kGood, "good.yaml");
+  EXPECT_EQ(s.name, "t");
+  ASSERT_EQ(s.sequences.size(), 2u);
+  EXPECT_TRUE(s.sequences[0].generated);
+  EXPECT_EQ(s.sequences[0].spec.scene, "textured_wall");
+  EXPECT_EQ(s.sequences[0].spec.frames, 30);
+  EXPECT_EQ(s.sequences[0].spec.size, "320x240") << "generated sequences default to the network camera's size";
+  EXPECT_FALSE(s.sequences[1].generated);
+  EXPECT_EQ(s.sequences[1].path, "/data/tum/fr1_desk");
+  EXPECT_EQ(s.sequences[1].paper, "tum/fr1_desk");
+  EXPECT_EQ(s.sequences[1].max_frames, 100);
+  EXPECT_EQ(s.sequences[1].line, 7);
+  ASSERT_EQ(s.configurations.size(), 2u);
+  EXPECT_EQ(s.configurations[1].factors, "all");
+  EXPECT_EQ(s.configurations[1].connections.value_or(0), 2);
+  EXPECT_NE(s.configurations[1].options_yaml.find("coarsest_level"), std::string::npos);
+  EXPECT_EQ(s.configurations[1].options_line, 19);
+  EXPECT_EQ(s.depth_configuration, "full");
+  EXPECT_EQ(s.trajectory_configuration, "fast");
+}
+
+TEST(SuiteParser, DataRootOverrideWins) {
+  EXPECT_EQ(parse_suite(kGood, "good.yaml", "/mnt").sequences[1].path, "/mnt/tum/fr1_desk");
+}
+
+/// The message of the InputError that parsing `yaml` throws, or "" when it does not throw.
+std::string error_of(const std::string& yaml, int* line = nullptr) {
+  try {
+    parse_suite(yaml, "bad.yaml");
+  } catch (const InputError& e) {
+    if (line) *line = e.line();
+    EXPECT_EQ(e.file(), "bad.yaml");
+    return e.what();
+  }
+  return "";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+TEST(SuiteParser, UnknownKeyNamesItsLine) {
+  int line = 0;
+  const std::string msg = error_of(replace(kGood, "    hz: 30\n", "    hertz: 30\n"), &line);
+  EXPECT_EQ(line, 11) << msg;
+  EXPECT_NE(msg.find("hertz"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("bad.yaml"), std::string::npos) << msg;
+}
+
+TEST(SuiteParser, BadValuesNameTheirLines) {
+  int line = 0;
+  EXPECT_NE(error_of(replace(kGood, "factors: all", "factors: everything"), &line).find("everything"), std::string::npos);
+  EXPECT_EQ(line, 17);
+  EXPECT_NE(error_of(replace(kGood, "paper: tum/fr1_desk", "paper: tum/fr1_floor"), &line).find("fr1_floor"),
+            std::string::npos);
+  EXPECT_EQ(line, 10);
+  EXPECT_NE(error_of(replace(kGood, "frames: 30", "frames: many"), &line).find("many"), std::string::npos);
+  EXPECT_EQ(line, 6);
+  EXPECT_NE(error_of(replace(kGood, "scene: textured_wall", "scene: castle"), &line), "");
+  EXPECT_EQ(line, 6);
+  EXPECT_NE(error_of(replace(kGood, "connections: 2", "connections: 0"), &line), "");
+  EXPECT_EQ(line, 18);
+  EXPECT_NE(error_of(replace(kGood, "trajectory: fast", "trajectory: slow"), &line).find("slow"), std::string::npos);
+  EXPECT_EQ(line, 3);
+}
+
+TEST(SuiteParser, StructuralMistakes) {
+  int line = 0;
+  EXPECT_NE(error_of(replace(kGood, "name: desk", "name: wall"), &line).find("second sequence"), std::string::npos);
+  EXPECT_EQ(line, 7);
+  EXPECT_NE(error_of(replace(kGood, "    dataset: tum/fr1_desk\n", ""), &line).find("exactly one of"), std::string::npos);
+  EXPECT_NE(error_of("name: x\nsequences: []\nconfigurations: [{name: a}]\n").find("non-empty"), std::string::npos);
+  EXPECT_NE(error_of("name: x\nsequences:\n  - name: a b\n    dataset: d\nconfigurations: [{name: a}]\n", &line)
+                .find("letters"),
+            std::string::npos);
+  EXPECT_EQ(line, 3);
+  // Not YAML at all: the parser's own line.
+  EXPECT_NE(error_of("name: x\nsequences: [\n\n", &line).find("not valid YAML"), std::string::npos);
+  EXPECT_GT(line, 0);
+}
+
+}  // namespace
+}  // namespace df::bench
