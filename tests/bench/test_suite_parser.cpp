@@ -115,3 +115,20 @@ TEST(SuiteParser, StructuralMistakes) {
 
 }  // namespace
 }  // namespace df::bench
+
+namespace df::bench {
+namespace {
+
+// The suites shipped in bench/suites parse (a typo there would only show when someone runs them).
+TEST(SuiteParser, ShippedSuitesParse) {
+  for (const char* name : {"quick", "paper", "synthetic"}) {
+    const std::string path = std::string(DFSLAM_SOURCE_DIR) + "/bench/suites/" + name + ".yaml";
+    Suite s;
+    ASSERT_NO_THROW(s = read_suite_file(path)) << path;
+    EXPECT_FALSE(s.sequences.empty()) << path;
+  }
+  EXPECT_EQ(read_suite_file(std::string(DFSLAM_SOURCE_DIR) + "/bench/suites/synthetic.yaml").sequences.size(), 42u);
+}
+
+}  // namespace
+}  // namespace df::bench
