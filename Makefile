@@ -7,7 +7,7 @@ FUZZ_BUILD ?= build-fuzz
 JOBS ?= $(shell nproc)
 DEMO_OUT ?= demo_output
 
-.PHONY: setup demo test test-sanitize bench fuzz clean
+.PHONY: setup demo test test-sanitize bench bench-suite fuzz clean
 
 setup:
 	scripts/setup.sh $(BUILD) Release
@@ -28,6 +28,12 @@ test-sanitize: setup
 
 bench: setup
 	@for b in $(BUILD)/bench/bench_*; do echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
+
+# The evaluation suite (docs/bench.md): the quick suite's tables into $(BENCH_OUT)/results.md.
+BENCH_SUITE ?= bench/suites/quick.yaml
+BENCH_OUT ?= bench_quick
+bench-suite: setup
+	$(BUILD)/apps/dfslam bench $(BENCH_SUITE) --out $(BENCH_OUT) $(if $(FORCE),--force,)
 
 # libFuzzer targets for every text parser (clang); run one: $(FUZZ_BUILD)/fuzz/fuzz_NAME fuzz/corpus/NAME
 fuzz: setup

@@ -158,9 +158,18 @@ json run_bench(const Suite& suite, const BenchOptions& o, const RunFn& run) {
   results["sequences"] = json::array();
   for (const SuiteSequence& q : suite.sequences) {
     json j = {{"name", q.name}, {"source", q.generated ? "synth" : "dataset"}, {"paper", q.paper}, {"hz", q.hz}};
-    std::string source;
+    std::string source, failure;
     if (q.generated) {
-      source = prepare_generated(q, o);
+      try {
+        source = prepare_generated(q, o);
+      } catch (const UsageError&) {
+        throw;
+      } catch (const std::exception& e) {
+        // A scene and motion with no valid camera path must not cost the rest of the suite.
+        spdlog::warn("bench: cannot generate {}: {}", q.name, e.what());
+        failure = std::string("generation failed: ") + e.what();
+        source = (fs::path(o.out) / "sequences" / q.name).string();
+      }
       j["spec"] = {{"scene", q.spec.scene}, {"motion", q.spec.motion}, {"frames", q.spec.frames},
                    {"seed", q.spec.seed}, {"size", q.spec.size}};
     } else {
@@ -168,7 +177,8 @@ json run_bench(const Suite& suite, const BenchOptions& o, const RunFn& run) {
     }
     std::error_code ec;
     j["path"] = source;
-    j["present"] = fs::exists(source, ec);
+    j["present"] = fs::exists(source, ec) || !failure.empty();
+    if (!failure.empty()) j["failure"] = failure;
     sources.push_back(source);
     results["sequences"].push_back(j);
   }
@@ -179,6 +189,7 @@ json run_bench(const Suite& suite, const BenchOptions& o, const RunFn& run) {
       json r = {{"sequence", suite.sequences[i].name}, {"configuration", c.name}, {"status", "ok"}, {"detail", ""},
                 {"outputs", json::array()}, {"repeats", json::array()}, {"value", json::object()}, {"spread", json::object()}};
       if (!results["sequences"][i]["present"].get<bool>()) r["status"] = "not present", r["detail"] = sources[i];
+      if (results["sequences"][i].contains("failure")) r["status"] = "failed", r["detail"] = results["sequences"][i]["failure"];
       results["runs"].push_back(r);
     }
   int todo = 0;

@@ -77,9 +77,15 @@ TEST_F(BenchEndToEnd, TinySuiteWritesResultsTablesAndPlots) {
   EXPECT_NE(slurp(log).find("--force"), std::string::npos) << slurp(log);
   // With --force the generated sequence, unchanged, is reused rather than rendered again.
   const auto stamp = fs::last_write_time(out / "sequences" / "wall" / "groundtruth.txt");
-  ASSERT_EQ(dfslam("bench " + (dir_ / "tiny.yaml").string() + " --out " + out.string() + " --force", log), 0) << slurp(log);
+  // This time with two repeats: both are kept, with their median and spread.
+  ASSERT_EQ(dfslam("bench " + (dir_ / "tiny.yaml").string() + " --out " + out.string() + " --force --repeat 2", log), 0)
+      << slurp(log);
   EXPECT_NE(slurp(log).find("reusing"), std::string::npos) << slurp(log);
   EXPECT_EQ(fs::last_write_time(out / "sequences" / "wall" / "groundtruth.txt"), stamp);
+  const nlohmann::json r2 = nlohmann::json::parse(slurp(out / "results.json"));
+  ASSERT_EQ(r2["runs"][0]["repeats"].size(), 2u) << r2["runs"][0].dump();
+  EXPECT_TRUE(fs::exists(out / "runs" / "wall" / "fast" / "r2" / "summary.json"));
+  EXPECT_GE(r2["runs"][0]["spread"]["ate_rmse_m"].get<double>(), 0.0);
 
   // Comparing the results with themselves: nothing better or worse.
   ASSERT_EQ(dfslam("bench compare " + (out / "results.json").string() + " " + (out / "results.json").string(), log), 0)
