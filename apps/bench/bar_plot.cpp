@@ -45,13 +45,13 @@ std::string render_bar_plot_png(const std::vector<Bar>& bars, const std::string&
     } else {
       cv::putText(img, "n/a", {x + 20, y0 - 8}, kFont, 0.42, kInk, 1, cv::LINE_AA);
     }
-    // Labels run diagonally below the axis so that long sequence names fit.
+    // Labels run downwards below the axis so that long sequence names fit.
     cv::Mat label(24, 200, CV_8UC3, cv::Scalar(255, 255, 255));
     cv::putText(label, bars[i].label.substr(0, 24), {2, 17}, kFont, 0.42, kInk, 1, cv::LINE_AA);
     cv::Mat rotated;
-    cv::rotate(label, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);  // 24 wide, 200 high
+    cv::rotate(label, rotated, cv::ROTATE_90_CLOCKWISE);  // 24 wide, 200 high, the text's start on top
     const int rows = std::min(rotated.rows, kBottom - 10);
-    rotated(cv::Rect(0, rotated.rows - rows, rotated.cols, rows))
+    rotated(cv::Rect(0, 0, rotated.cols, rows))
         .copyTo(img(cv::Rect(x + kBarWidth / 2 - 12, y0 + 8, rotated.cols, rows)));
   }
   cv::line(img, {kLeft, y0}, {width - kRight, y0}, kInk, 1);
