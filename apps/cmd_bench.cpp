@@ -32,10 +32,19 @@ struct CompareArgs {
 /// The configuration of one suite entry: the loaded configuration with the entry's overrides.
 Config configured(const Config& base, const bench::Suite& suite, const bench::SuiteConfiguration& c) {
   Config config = base;
-  if (!c.options_yaml.empty())
-    load_options_yaml(c.options_yaml,
-                      suite.file + ":" + std::to_string(c.options_line) + " (options of configuration '" + c.name + "')",
-                      config);
+  if (!c.options_yaml.empty()) {
+    try {
+      load_options_yaml(c.options_yaml, "options", config);
+    } catch (const InputError& e) {
+      // The overrides were re-emitted from the suite file, so their own line numbers mean nothing
+      // to the user: report the suite file and the line of the configuration's `options:`.
+      const std::string prefix = e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : "") + ": " +
+                                 (e.field().empty() ? "" : e.field() + ": ");
+      const std::string what = e.what();
+      const std::string message = what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
+      throw InputError(suite.file, c.options_line, "configuration '" + c.name + "' options: " + e.field(), message);
+    }
+  }
   if (c.connections) config.slam.mapping.connections = *c.connections;
   return config;
 }

@@ -108,6 +108,12 @@ TEST_F(BenchEndToEnd, BadSuiteNamesFileAndLine) {
   EXPECT_EQ(dfslam("bench " + (dir_ / "bad.yaml").string() + " --out " + (dir_ / "o").string(), log), 1);
   EXPECT_NE(slurp(log).find("bad.yaml:4"), std::string::npos) << slurp(log);
   EXPECT_FALSE(fs::exists(dir_ / "o")) << "nothing is written for a suite that does not parse";
+  // An unknown option among a configuration's overrides: refused before the first run.
+  std::ofstream(dir_ / "badopt.yaml") << "name: b\nsequences:\n  - {name: w, synth: {scene: office, motion: xyz, frames: 10}}\n"
+                                         "configurations:\n  - name: x\n    options:\n      slam: {mapping: {bogus: 1}}\n";
+  EXPECT_EQ(dfslam("bench " + (dir_ / "badopt.yaml").string() + " --out " + (dir_ / "o").string(), log), 1);
+  EXPECT_NE(slurp(log).find("badopt.yaml:7: configuration 'x' options: slam.mapping.bogus"), std::string::npos) << slurp(log);
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
 }
 
 }  // namespace
