@@ -24,5 +24,6 @@ void register_net_commands(CLI::App& root, Context& ctx);    // cmd_net.cpp: tra
 void register_sfm_command(CLI::App& root, Context& ctx);     // cmd_sfm.cpp
 void register_run_command(CLI::App& root, Context& ctx);     // cmd_run.cpp
 void register_place_commands(CLI::App& root, Context& ctx);  // cmd_place.cpp: vocab, place-eval
+void register_report_command(CLI::App& root, Context& ctx);  // cmd_report.cpp
 
 }  // namespace df::app

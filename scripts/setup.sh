@@ -23,6 +23,7 @@ packages=(
   libcli11-dev             # command line
   libspdlog-dev            # logging
   nlohmann-json3-dev       # --json output
+  libcpp-httplib-dev       # `dfslam view`: the viewer's HTTP server (src/viz)
   libgtest-dev libgmock-dev
   libbenchmark-dev
   clang libclang-rt-14-dev # libFuzzer targets and sanitizers
@@ -38,6 +39,28 @@ if [ ${#missing[@]} -gt 0 ]; then
   [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# three.js for the report page (src/viz), pinned by web/package-lock.json, installed into the build
+# tree. Without npm the report is still written, with a notice that the 3-D view is unavailable.
+if ! command -v npm >/dev/null 2>&1; then
+  echo "setup: installing npm (Debian) for the report's three.js"
+  sudo_cmd=()
+  [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends npm ||
+    echo "setup: warning: npm could not be installed; reports will have no 3-D view"
+fi
+web_dir="$build_dir/web"
+if command -v npm >/dev/null 2>&1; then
+  if ! cmp -s "$here/web/package-lock.json" "$web_dir/package-lock.json" ||
+     [ ! -f "$web_dir/node_modules/three/build/three.min.js" ]; then
+    mkdir -p "$web_dir"
+    cp "$here/web/package.json" "$here/web/package-lock.json" "$web_dir/"
+    (cd "$web_dir" && npm ci --no-audit --no-fund) ||
+      echo "setup: warning: npm ci failed in $web_dir; reports will have no 3-D view"
+  fi
+else
+  echo "setup: warning: npm not found; reports will have no 3-D view"
 fi
 
 if [ ! -f "$build_dir/build.ninja" ]; then

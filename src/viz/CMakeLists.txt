@@ -1,0 +1,21 @@
+file(GLOB viz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Offline report and web viewer (DESIGN.md section 2: viz depends on core, io and eval only).
+# cpp-httplib (Debian libcpp-httplib-dev) is header-only and has no CMake package in Debian 12.
+find_path(HTTPLIB_INCLUDE_DIR httplib.h REQUIRED)
+
+# The page's own script and style are compiled in (web/src); three.js is read at report time from
+# the npm package that scripts/setup.sh installs into the build tree (web/node_modules).
+set(web_source_dir ${PROJECT_SOURCE_DIR}/web/src)
+file(READ ${web_source_dir}/viewer.js DFSLAM_VIEWER_JS)
+file(READ ${web_source_dir}/viewer.css DFSLAM_VIEWER_CSS)
+file(READ ${web_source_dir}/page.html DFSLAM_PAGE_HTML)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${web_source_dir}/viewer.js ${web_source_dir}/viewer.css ${web_source_dir}/page.html)
+configure_file(page_sources.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/page_sources.cpp @ONLY)
+
+dfslam_module(viz
+  SOURCES ${viz_sources} ${CMAKE_CURRENT_BINARY_DIR}/page_sources.cpp
+  PUBLIC_DEPS df::core df::io df::eval nlohmann_json::nlohmann_json
+  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
+target_include_directories(df_viz SYSTEM PRIVATE ${HTTPLIB_INCLUDE_DIR})
+target_compile_definitions(df_viz PRIVATE DFSLAM_THREE_DIR="${PROJECT_BINARY_DIR}/web/node_modules/three")

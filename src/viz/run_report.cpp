@@ -1,0 +1,72 @@
+#include "viz/run_report.h"
+
+#include "core/error.h"
+#include "eval/ate.h"
+#include "io/atomic_file.h"
+#include "io/trajectory_file.h"
+#include "viz/groundtruth_source.h"
+#include "viz/keyframe_sheet.h"
+#include "viz/report_data.h"
+#include "viz/report_page.h"
+#include "viz/report_plots.h"
+#include "viz/run_folder.h"
+
+namespace df {
+
+BuiltReport build_report(const std::filesystem::path& run_dir, const ReportOptions& options) {
+  const RunFolder run = read_run_folder(run_dir);
+  BuiltReport report;
+  report.groundtruth = find_groundtruth(run, options.groundtruth);
+
+  std::optional<AteResult> ate;
+  if (report.groundtruth) {
+    std::vector<std::string> warnings;
+    const Trajectory gt = read_tum_trajectory(*report.groundtruth, &warnings);
+    EvalOptions eval;
+    eval.alignment = "sim3";  // monocular: the estimate's scale is arbitrary
+    try {
+      ate = evaluate_ate(gt, run.trajectory, eval);
+    } catch (const InputError& e) {
+      throw InputError(report.groundtruth->string(),
+                       std::string("cannot be aligned with ") + (run_dir / "trajectory.txt").string() + ": " + e.what());
+    }
+  }
+
+  report.data = report_data(run, ate, options.viz);
+  report.plots.push_back({"trajectory.png", "Trajectory, top and side views",
+                          render_trajectory_views_png(run.trajectory, ate ? &*ate : nullptr, options.viz)});
+  if (ate) report.plots.push_back({"ate.png", "ATE over time", render_ate_over_time_png(*ate, options.viz)});
+  report.plots.push_back({"timings.png", "Per-stage timings",
+                          render_stage_timings_png(run.summary.value("timing_ms", nlohmann::json::object()), options.viz)});
+  const std::string sheet = render_keyframe_sheet_png(run.keyframe_images, options.viz);
+  if (!sheet.empty()) report.plots.push_back({"keyframes.png", "Keyframes: colour, depth and depth sigma", sheet});
+
+  const ThreeSources three = read_three_sources(options.three_dir);
+  report.three_missing = three.missing;
+  std::vector<PagePlot> page_plots;
+  for (const ReportPlot& plot : report.plots) page_plots.push_back({plot.caption, plot.png});
+  const std::string title = "dfslam run " + std::filesystem::absolute(run_dir).lexically_normal().filename().string();
+  report.html = render_report_page(title, report.data, three, page_plots);
+  return report;
+}
+
+std::vector<std::filesystem::path> write_report(const BuiltReport& report, const std::filesystem::path& html_path,
+                                                bool force) {
+  std::vector<std::pair<std::filesystem::path, const std::string*>> files{{html_path, &report.html}};
+  for (const ReportPlot& plot : report.plots) {
+    std::filesystem::path png = html_path;
+    png.replace_filename(html_path.stem().string() + "_" + plot.name);
+    files.push_back({png, &plot.png});
+  }
+  if (!force)
+    for (const auto& [path, bytes] : files)
+      if (std::filesystem::exists(path)) throw InputError(path.string(), "exists (use --force to replace it)");
+  std::vector<std::filesystem::path> written;
+  for (const auto& [path, bytes] : files) {
+    write_file_atomic(path, *bytes, force ? Overwrite::kYes : Overwrite::kNo);
+    written.push_back(path);
+  }
+  return written;
+}
+
+}  // namespace df
