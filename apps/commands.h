@@ -25,5 +25,6 @@ void register_sfm_command(CLI::App& root, Context& ctx);     // cmd_sfm.cpp
 void register_run_command(CLI::App& root, Context& ctx);     // cmd_run.cpp
 void register_place_commands(CLI::App& root, Context& ctx);  // cmd_place.cpp: vocab, place-eval
 void register_report_command(CLI::App& root, Context& ctx);  // cmd_report.cpp
+void register_view_command(CLI::App& root, Context& ctx);    // cmd_view.cpp
 
 }  // namespace df::app

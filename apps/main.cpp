@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   app::register_run_command(app, ctx);
   app::register_place_commands(app, ctx);
   app::register_report_command(app, ctx);
+  app::register_view_command(app, ctx);
 
   try {
     app.parse(argc, argv);

@@ -1,5 +1,5 @@
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-list(APPEND test_sources ${CMAKE_CURRENT_SOURCE_DIR}/run_fixture.cpp)
+list(APPEND test_sources ${CMAKE_CURRENT_SOURCE_DIR}/run_fixture.cpp ${CMAKE_CURRENT_SOURCE_DIR}/http_probe.cpp)
 dfslam_test(viz SOURCES ${test_sources} DEPS df::viz df::io df::core nlohmann_json::nlohmann_json)
 if(TARGET test_viz)
   target_compile_definitions(test_viz PRIVATE DFSLAM_TEST_THREE_DIR="${PROJECT_BINARY_DIR}/web/node_modules/three")

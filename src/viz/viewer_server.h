@@ -1,0 +1,41 @@
+#pragma once
+// The viewer's HTTP server (cpp-httplib, Debian libcpp-httplib-dev): GET serves the resources of a
+// ResourceStore and nothing else (request_path.h refuses climbing paths with 403; unknown paths
+// are 404). GET /api/version answers {"version": N, "changed": [paths]} for ?since=M, so that a
+// live viewer can later poll for (or stream) only what changed; a client that connects late gets
+// the whole current data from /data.json. The store must outlive the server.
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "viz/resource_store.h"
+
+namespace httplib {
+class Server;
+}
+
+namespace df {
+
+class ViewerServer {
+ public:
+  explicit ViewerServer(const ResourceStore& store);
+  ~ViewerServer();  ///< stops the server
+  ViewerServer(const ViewerServer&) = delete;
+  ViewerServer& operator=(const ViewerServer&) = delete;
+
+  /// Binds `address`:`port` (0: any free port) and serves on a background thread. InputError when
+  /// the port is in use or the address cannot be bound (the port is never shared: no SO_REUSEPORT).
+  void start(const std::string& address, int port);
+  int port() const { return port_; }
+  /// Blocks until stop() (from another thread or a signal handler's thread).
+  void wait();
+  void stop();
+
+ private:
+  const ResourceStore& store_;
+  std::unique_ptr<httplib::Server> server_;
+  std::thread thread_;
+  int port_ = 0;
+};
+
+}  // namespace df
