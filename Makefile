@@ -7,7 +7,7 @@ FUZZ_BUILD ?= build-fuzz
 JOBS ?= $(shell nproc)
 DEMO_OUT ?= demo_output
 
-.PHONY: setup demo test test-sanitize bench fuzz clean
+.PHONY: setup demo test test-sanitize bench fuzz clean report
 
 setup:
 	scripts/setup.sh $(BUILD) Release
@@ -25,6 +25,12 @@ test-sanitize: setup
 	cmake --build $(ASAN_BUILD) --parallel $(JOBS) --target test_core test_io fuzz_targets
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L '^(core|io|fuzz)$$'
+
+# The HTML report of a run folder: make report RUN=runs/r1 [REPORT=runs/r1/report.html]
+RUN ?= demo_output
+REPORT ?= $(RUN)/report.html
+report: setup
+	$(BUILD)/apps/dfslam report $(RUN) --out $(REPORT) --force
 
 bench: setup
 	@for b in $(BUILD)/bench/bench_*; do echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done

@@ -24,6 +24,7 @@ packages=(
   libspdlog-dev            # logging
   nlohmann-json3-dev       # --json output
   libcpp-httplib-dev       # `dfslam view`: the viewer's HTTP server (src/viz)
+  chromium                 # headless browser test of the report page (tests/viz, playwright-core)
   libgtest-dev libgmock-dev
   libbenchmark-dev
   clang libclang-rt-14-dev # libFuzzer targets and sanitizers

@@ -74,8 +74,8 @@
     points.setAttribute('position', new THREE.Float32BufferAttribute(data.points.positions, 3));
     points.setAttribute('color', new THREE.Uint8BufferAttribute(data.points.colours, 3, true));
     scene.add(new THREE.Points(points, new THREE.PointsMaterial({ size: 2, sizeAttenuation: false, vertexColors: true })));
-    if (data.trajectory.length) scene.add(line(THREE, data.trajectory, 0xff8c1a));
     if (data.groundtruth.length) scene.add(line(THREE, data.groundtruth, 0xbbbbbb));
+    if (data.trajectory.length) scene.add(line(THREE, data.trajectory, 0xff8c1a));
     let frustums = 0;
     for (const kf of data.keyframes) {
       scene.add(frustum(THREE, kf, data.frustum.size_m, data.frustum.fov_deg));
