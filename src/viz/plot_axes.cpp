@@ -56,7 +56,7 @@ PlotRange range_of(const std::vector<cv::Point2d>& points, double min_extent) {
 }
 
 PlotAxes::PlotAxes(cv::Mat& image, cv::Rect area, PlotRange range, bool equal_scale, const std::string& title,
-                   const std::string& x_label, const std::string& y_label)
+                   const std::string& x_label, const std::string& y_label, bool x_ticks)
     : image_(image),
       inner_(area.x + kMarginLeft, area.y + kMarginTop, area.width - kMarginLeft - kMarginRight,
              area.height - kMarginTop - kMarginBottom),
@@ -69,7 +69,7 @@ PlotAxes::PlotAxes(cv::Mat& image, cv::Rect area, PlotRange range, bool equal_sc
               cy + 0.5 * m * inner_.height};
   }
   const double sx = nice_step(range_.x1 - range_.x0), sy = nice_step(range_.y1 - range_.y0);
-  for (double x = std::ceil(range_.x0 / sx) * sx; x <= range_.x1; x += sx) {
+  for (double x = std::ceil(range_.x0 / sx) * sx; x_ticks && x <= range_.x1; x += sx) {
     const int px = static_cast<int>(std::lround(to_pixel(x, range_.y0).x));
     cv::line(image_, {px, inner_.y}, {px, inner_.y + inner_.height}, kGrid, 1);
     const std::string t = tick_text(x);

@@ -18,8 +18,9 @@ class PlotAxes {
  public:
   /// Draws the panel's frame, ticks and labels into `image` within `area` (the labels' margins are
   /// taken inside it). With `equal_scale`, one metre is as long on both axes (the range grows).
+  /// Without `x_ticks` the horizontal axis has no numbers (for categories labelled by the caller).
   PlotAxes(cv::Mat& image, cv::Rect area, PlotRange range, bool equal_scale, const std::string& title,
-           const std::string& x_label, const std::string& y_label);
+           const std::string& x_label, const std::string& y_label, bool x_ticks = true);
 
   cv::Point2d to_pixel(double x, double y) const;
   void polyline(const std::vector<cv::Point2d>& points, const cv::Scalar& colour, int thickness = 2);

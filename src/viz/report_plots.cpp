@@ -93,7 +93,7 @@ std::string render_stage_timings_png(const nlohmann::json& timing_ms, const VizO
   for (const Stage& s : stages) top = std::max({top, s.median, s.p95});
   const int n = std::max<int>(1, static_cast<int>(stages.size()));
   PlotAxes axes(image, {0, 0, options.plot_width, options.plot_height}, {0, static_cast<double>(n), 0, top * 1.1}, false,
-                "Per-stage time per call: median (dark) and p95 (light)", "stage", "[ms]");
+                "Per-stage time per call: median (dark) and p95 (light)", "", "[ms]", false);
   for (int i = 0; i < static_cast<int>(stages.size()); ++i) {
     const Stage& s = stages[i];
     auto bar = [&](double x0, double x1, double value, const cv::Scalar& colour) {
@@ -107,7 +107,7 @@ std::string render_stage_timings_png(const nlohmann::json& timing_ms, const VizO
     bar(i + 0.15, i + 0.48, s.median, kMedian);
     bar(i + 0.52, i + 0.85, s.p95, kP95);
     const cv::Point2d label = axes.to_pixel(i + 0.15, 0);
-    cv::putText(image, s.name, {static_cast<int>(label.x), static_cast<int>(label.y) + 34}, kFont, 0.45, kInk, 1,
+    cv::putText(image, s.name, {static_cast<int>(label.x), static_cast<int>(label.y) + 22}, kFont, 0.45, kInk, 1,
                 cv::LINE_AA);
   }
   return png(image);

@@ -53,20 +53,34 @@ std::string markup_of(const std::string& html) {
   return cut;
 }
 
+// src= and href= targets in the markup that are neither inline (data:) nor fragments (#…).
+std::vector<std::string> external_references(const std::string& html) {
+  const std::string markup = markup_of(html);
+  const std::regex reference(R"re(<[^>]*\b(src|href)\s*=\s*["']?([^"' >]*))re", std::regex::icase);
+  std::vector<std::string> external;
+  for (auto it = std::sregex_iterator(markup.begin(), markup.end(), reference); it != std::sregex_iterator(); ++it) {
+    const std::string target = (*it)[2].str();
+    if (target.rfind("data:", 0) != 0 && target.rfind("#", 0) != 0) external.push_back(target);
+  }
+  return external;
+}
+
+TEST(RunReport, TheReferenceCheckFindsExternalScriptsAndLinks) {
+  const std::string bad = "<html><script src=\"https://cdn.example/three.js\"></script><script>var a = '<img src=x>';</script>"
+                          "<link rel=stylesheet href='http://example.org/s.css'><img src=\"data:image/png;base64,AAAA\"></html>";
+  EXPECT_EQ(external_references(bad), (std::vector<std::string>{"https://cdn.example/three.js", "http://example.org/s.css"}));
+}
+
 TEST(RunReport, PageIsSelfContained) {
   test::RunFixture fixture;
   const BuiltReport report = build_report(fixture.run_dir, options_with_three());
-  const std::string markup = markup_of(report.html);
-  ASSERT_LT(markup.size(), 20000u);
-  // Every src= and href= attribute is inline (data:) or a fragment: nothing is fetched.
-  const std::regex reference(R"re(<[^>]*\b(src|href)\s*=\s*["']?([^"' >]*))re", std::regex::icase);
-  int inline_images = 0;
-  for (auto it = std::sregex_iterator(markup.begin(), markup.end(), reference); it != std::sregex_iterator(); ++it) {
-    const std::string target = (*it)[2].str();
-    EXPECT_TRUE(target.rfind("data:", 0) == 0 || target.rfind("#", 0) == 0) << "external reference: " << target;
-    inline_images += target.rfind("data:image/png;base64,", 0) == 0;
-  }
-  EXPECT_EQ(inline_images, static_cast<int>(report.plots.size()));
+  ASSERT_LT(markup_of(report.html).size(), 20000u);
+  EXPECT_EQ(external_references(report.html), std::vector<std::string>{});
+  std::size_t inline_images = 0;
+  for (std::size_t at = report.html.find("src=\"data:image/png;base64,"); at != std::string::npos;
+       at = report.html.find("src=\"data:image/png;base64,", at + 1))
+    ++inline_images;
+  EXPECT_EQ(inline_images, report.plots.size());
   EXPECT_EQ(report.html.find("<link"), std::string::npos);
   EXPECT_EQ(report.html.find("from \"http"), std::string::npos);  // no ES module imports from a host
   EXPECT_EQ(report.html.find("from 'http"), std::string::npos);
