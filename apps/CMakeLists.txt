@@ -9,4 +9,4 @@ target_link_libraries(dfslam_bench PUBLIC df::core df::io df::eval df::synth yam
 
 add_executable(dfslam main.cpp run_job.cpp ${command_sources})
 target_include_directories(dfslam PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(dfslam PRIVATE df::core df::io df::eval df::graph df::track df::synth df::net df::slam df::place dfslam_bench CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+target_link_libraries(dfslam PRIVATE df::core df::io df::eval df::graph df::track df::synth df::net df::slam df::place df::viz dfslam_bench CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
