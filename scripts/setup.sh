@@ -48,7 +48,8 @@ if ! command -v npm >/dev/null 2>&1; then
   echo "setup: installing npm (Debian) for the report's three.js"
   sudo_cmd=()
   [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends npm ||
+  { "${sudo_cmd[@]}" apt-get update -qq &&
+    DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends npm; } ||
     echo "setup: warning: npm could not be installed; reports will have no 3-D view"
 fi
 web_dir="$build_dir/web"
