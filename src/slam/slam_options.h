@@ -81,6 +81,11 @@ struct FrontEndOptions {
   /// Lost test against a wrong convergence: a frame whose velocity jumps past this multiple of
   /// the previous one (and past max_rotation_step_deg) is re-tracked from the other starts.
   double max_rotation_step_deg = 12;
+  /// … and so is a translation step beyond this share of the keyframe's median depth (0.1 at 2 m
+  /// and 30 Hz: 6 m/s, far beyond a hand-held or robot camera) …
+  double max_translation_step_ratio = 0.1;
+  /// … and a frame whose inlier ratio falls by more than this below the previous frame's.
+  double max_inlier_drop = 0.12;
   int relocalisation_candidates = 3;  ///< keyframes whose coarse alignment is refined when relocalising
   /// A relocalised pose needs this inlier ratio at full resolution (stricter than tracking's
   /// lost test: a wrong relocalisation puts the rest of the run in the wrong place).
@@ -91,6 +96,12 @@ struct FrontEndOptions {
             "rotation hypotheses tried when tracking is lost [deg]; 0: none");
     v.field("max_rotation_step_deg", max_rotation_step_deg,
             "a tracked rotation step above this [deg] is checked against the other starts", Range::above_up_to(0, 180));
+    v.field("max_translation_step_ratio", max_translation_step_ratio,
+            "a tracked translation step above this share of the median depth is checked against the other starts",
+            Range::above(0));
+    v.field("max_inlier_drop", max_inlier_drop,
+            "a tracked frame whose inlier ratio drops by more than this is checked against the other starts",
+            Range::probability());
     v.field("relocalisation_candidates", relocalisation_candidates,
             "keyframes whose coarse relocalisation is refined at full resolution", Range::between(1, 1000));
     v.field("relocalisation_min_inlier_ratio", relocalisation_min_inlier_ratio,

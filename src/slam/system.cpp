@@ -147,8 +147,16 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
     snap = keyframes_[k]->snapshot();
   }
   TrackResult best = tracker_.track(*snap->problem, frame.pyramid, T_pred);
-  // A wrong convergence often shows as an implausible jump in rotation: try the other starts too.
-  const bool suspicious = !best.lost && rotation_deg(T_prev.inverse() * best.T_wc) > fe.max_rotation_step_deg;
+  // A wrong convergence shows as an implausible jump in rotation or a sudden drop of the inlier
+  // ratio against the previous frame's: then the other starts, and relocalisation, are tried too.
+  const double depth = std::max(1e-3, snap->median_depth);
+  auto implausible = [&](const TrackResult& t) {
+    const SE3d step = T_prev.inverse() * t.T_wc;
+    return !t.lost && (rotation_deg(step) > fe.max_rotation_step_deg ||
+                       step.translation().norm() / depth > fe.max_translation_step_ratio ||
+                       t.inlier_ratio < prev.inlier_ratio - fe.max_inlier_drop);
+  };
+  const bool suspicious = implausible(best);
   if (best.lost || suspicious) {
     std::vector<SE3d> starts = {T_prev};
     if (fe.rotation_hypothesis_deg > 0) {
@@ -175,7 +183,7 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
       if (!refined.lost && (best.lost || refined.error < best.error)) best = refined;
     }
   }
-  if (best.lost) {
+  if (best.lost || implausible(best)) {
     // Relocalisation: the frame aligned at low resolution against every keyframe from that
     // keyframe's pose; the few best by error are refined at full resolution and the best refined
     // alignment wins (the coarse error alone picks wrong keyframes too often after a jump).

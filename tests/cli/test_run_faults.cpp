@@ -1,7 +1,7 @@
-// `dfslam run` on bad input and interrupted: a corrupt or missing image in the middle of a sequence
-// is skipped with a warning and counted, an empty sequence, a calibration that does not match the
-// images and a missing or foreign model are clear errors, an existing output folder is refused,
-// and SIGINT / SIGTERM leave either the complete outputs of the frames so far or nothing.
+// `dfslam run` on bad input and interrupted: a corrupt image in the middle of a sequence is
+// skipped with a warning and counted; a file missing from the listing, an empty sequence, a
+// calibration that does not match the images and a missing or foreign model are clear errors; an
+// existing output folder is refused; SIGINT / SIGTERM leave the complete outputs so far, or nothing.
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -28,20 +28,32 @@ std::string nth_image(const std::string& seq, int n) {
 
 nlohmann::json summary_of(const fs::path& out) { return nlohmann::json::parse(slurp(out / "summary.json")); }
 
-TEST(RunFaults, ACorruptAndAMissingFrameAreSkippedAndCounted) {
+TEST(RunFaults, ACorruptFrameIsSkippedAndCounted) {
   TempDir t;
   const std::string seq = copy_of_small_sequence(t);
-  const std::string corrupt = nth_image(seq, 3), missing = nth_image(seq, 5);
+  const std::string corrupt = nth_image(seq, 3);
   write_text(corrupt, "not a png");
-  fs::remove(missing);
   const RunResult r = run_dfslam({"run", seq, "--out", t / "out", "--quiet"}, t);
   ASSERT_EQ(r.exit_code, 0) << r.all();
   EXPECT_CONTAINS(r.err, fs::path(corrupt).filename().string());
-  EXPECT_CONTAINS(r.err, fs::path(missing).filename().string());
   const nlohmann::json s = summary_of(t.path() / "out");
-  EXPECT_EQ(s["skipped"], 2);
-  EXPECT_EQ(s["frames"], 6);
-  EXPECT_EQ(read_tum_trajectory(t / "out/trajectory.txt").size() + s["lost"].get<std::size_t>(), 6u);
+  EXPECT_EQ(s["skipped"], 1);
+  EXPECT_EQ(s["frames"], 7);
+  EXPECT_EQ(read_tum_trajectory(t / "out/trajectory.txt").size() + s["lost"].get<std::size_t>(), 7u);
+}
+
+TEST(RunFaults, AFileMissingFromTheListingIsAnErrorBeforeAnyWork) {
+  // The dataset readers check every listed file when the sequence opens.
+  TempDir t;
+  const std::string seq = copy_of_small_sequence(t);
+  const std::string missing = nth_image(seq, 5);
+  fs::remove(missing);
+  const RunResult r = run_dfslam({"run", seq, "--out", t / "out", "--quiet"}, t);
+  EXPECT_EQ(r.exit_code, 1) << r.all();
+  EXPECT_CONTAINS(r.err, "rgb.txt");
+  EXPECT_CONTAINS(r.err, fs::path(missing).filename().string());
+  EXPECT_FALSE(fs::exists(t / "out"));
+  EXPECT_TRUE(partial_folders(t.path() / "out").empty());
 }
 
 TEST(RunFaults, AnEmptySequenceIsAnError) {

@@ -63,7 +63,7 @@ std::string error_of(const std::string& yaml) {
 TEST(ConfigFile, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of("verbose: true\ninner:\n  levles: 3\n"),
             "my.yaml:3: inner.levles: unknown option (`dfslam config --dump` lists every option)");
-  EXPECT_EQ(error_of("inner:\n  levels: three\n"), "my.yaml:2: inner.levels: expected an integer");
+  EXPECT_EQ(error_of("inner:\n  levels: three\n"), "my.yaml:2: inner.levels: expected an integer, got 'three'");
   EXPECT_EQ(error_of("inner:\n  step: .nan\n"), "my.yaml:2: inner.step: expected a number");
   EXPECT_EQ(error_of("verbose: [1, 2]\n"), "my.yaml:1: verbose: expected true or false");
   EXPECT_EQ(error_of("inner: 5\n"), "my.yaml:1: inner: expected a mapping of options");
