@@ -147,8 +147,9 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
     snap = keyframes_[k]->snapshot();
   }
   TrackResult best = tracker_.track(*snap->problem, frame.pyramid, T_pred);
-  // A wrong convergence shows as an implausible jump in rotation or a sudden drop of the inlier
-  // ratio against the previous frame's: then the other starts, and relocalisation, are tried too.
+  // A wrong convergence shows as an implausible step (rotation, translation against the scene's
+  // depth) or a sudden drop of the inlier ratio against the previous frame's: then the other
+  // starts, and relocalisation, are tried too.
   const double depth = std::max(1e-3, snap->median_depth);
   auto implausible = [&](const TrackResult& t) {
     const SE3d step = T_prev.inverse() * t.T_wc;
@@ -183,6 +184,7 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
       if (!refined.lost && (best.lost || refined.error < best.error)) best = refined;
     }
   }
+  r.keyframe = k;  // unless relocalisation finds a better keyframe below
   if (best.lost || implausible(best)) {
     // Relocalisation: the frame aligned at low resolution against every keyframe from that
     // keyframe's pose; the few best by error are refined at full resolution and the best refined
@@ -212,8 +214,6 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
       r.relocalised = true;
       r.keyframe = c.keyframe;
     }
-  } else {
-    r.keyframe = k;
   }
   r.lost = best.lost;
   r.inlier_ratio = best.inlier_ratio;
