@@ -73,7 +73,14 @@ Keyframe make_keyframe(const ImageF& image, const PinholeCamera& camera, std::ve
                        double avg_depth, int code_size, int levels) {
   const int n = depth.empty() ? levels : static_cast<int>(depth.size());
   if (n < 1) throw std::invalid_argument("make_keyframe: at least one level");
-  const std::vector<ImageF> pyramid = build_pyramid(image, n);
+  return make_keyframe(build_pyramid(image, n), camera, std::move(depth), avg_depth, code_size, levels);
+}
+
+Keyframe make_keyframe(const std::vector<ImageF>& pyramid, const PinholeCamera& camera,
+                       std::vector<ProximityLevel> depth, double avg_depth, int code_size, int levels) {
+  const int n = depth.empty() ? levels : static_cast<int>(depth.size());
+  if (n < 1) throw std::invalid_argument("make_keyframe: at least one level");
+  if (static_cast<int>(pyramid.size()) < n) throw std::invalid_argument("make_keyframe: the pyramid has too few levels");
   std::vector<KeyframeLevel> out(n);
   for (int l = 0; l < n; ++l) {
     KeyframeLevel& k = out[l];

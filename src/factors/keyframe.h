@@ -74,5 +74,9 @@ class Keyframe {
 /// frame without depth.
 Keyframe make_keyframe(const ImageF& image, const PinholeCamera& camera, std::vector<ProximityLevel> depth,
                        double avg_depth, int code_size, int levels = 0);
+/// The same from an image pyramid already built by core's build_pyramid (level 0 at the camera's
+/// size, at least as many levels as used), so a frame's pyramid is not built twice.
+Keyframe make_keyframe(const std::vector<ImageF>& pyramid, const PinholeCamera& camera,
+                       std::vector<ProximityLevel> depth, double avg_depth, int code_size, int levels = 0);
 
 }  // namespace df

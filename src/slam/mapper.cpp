@@ -1,18 +1,16 @@
 #include "slam/mapper.h"
 
+#include "slam/pose_distance.h"
+#include "slam/stopwatch.h"
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
-#include "core/image_ops.h"
 
 namespace df {
 namespace {
 
-double rotation_deg(const SE3d& T) { return T.so3().log().norm() * 180.0 / M_PI; }
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 void add_timing(UpdateTiming& sum, const UpdateTiming& t) {
   sum.structure += t.structure;
@@ -61,7 +59,7 @@ void Mapper::apply(GraphBuilder::Change& change, int iterations) {
     converged_ = converged;
   }
   ++stats_.steps;
-  const auto t0 = Clock::now();
+  const auto t0 = StageClock::now();
   publish_moved();
   stats_.publish_ms += ms_since(t0);
 }
@@ -79,12 +77,12 @@ void Mapper::local_loops(const std::shared_ptr<MapKeyframe>& kf, const SE3d& T_w
     if (rel.translation().norm() / depth > m.loop_max_translation_ratio || rotation_deg(rel) > m.loop_max_rotation_deg)
       continue;
     ++stats_.loop_attempts;
-    const auto t0 = Clock::now();
+    const auto t0 = StageClock::now();
     const auto snap = cand->snapshot();
     const TrackResult r = loop_tracker_.track(*snap->problem, kf->frame().pyramid, T_wk);
     stats_.loops_ms += ms_since(t0);
     if (r.lost || r.inlier_ratio < m.loop_min_inlier_ratio) continue;
-    const auto t1 = Clock::now();
+    const auto t1 = StageClock::now();
     stats_.matches += builder_.connect(cand, kf, /*loop=*/true, change);
     stats_.matching_ms += ms_since(t1);
     ++stats_.loops_local;
@@ -95,7 +93,7 @@ void Mapper::add_keyframe(std::shared_ptr<MapKeyframe> kf, const SE3d& T_wk, int
   GraphBuilder::Change change;
   builder_.add_keyframe(*kf, T_wk, change);
   const int n = int(keyframes_.size());
-  const auto t0 = Clock::now();
+  const auto t0 = StageClock::now();
   for (int k = std::max(0, n - options_.mapping.connections); k < n; ++k)
     stats_.matches += builder_.connect(keyframes_[k], kf, /*loop=*/false, change);
   stats_.matching_ms += ms_since(t0);
@@ -108,7 +106,7 @@ void Mapper::add_one_way_frame(const std::shared_ptr<const SlamFrame>& frame, co
   const auto& kf = keyframes_.at(keyframe_id);
   const Keyframe& net = *kf->network();
   auto images = std::make_shared<const Keyframe>(
-      make_keyframe(frame->gray(), net.level(0).camera, {}, net.avg_depth(), net.code_size(), net.num_levels()));
+      make_keyframe(frame->pyramid, net.level(0).camera, {}, net.avg_depth(), net.code_size(), net.num_levels()));
   GraphBuilder::Change change;
   builder_.add_one_way_frame(frame->id, images, T_wc, kf, change);
   const UpdateStats s = solver_->update(change.factors, change.values, change.remove);
@@ -124,11 +122,7 @@ void Mapper::step(int iterations) {
   // the keyframe they looked at.
   for (auto it = one_way_.begin(); it != one_way_.end();) {
     if (++it->steps > options_.mapping.one_way_lifetime) {
-      const auto t0 = Clock::now();
-      solver_->marginalize({Key::frame_pose(std::uint32_t(it->frame_id))});
-      stats_.marginalise_ms += ms_since(t0);
-      builder_.forget_one_way_frame(it->frame_id);
-      ++stats_.marginalised;
+      marginalise_one_way_frame(it->frame_id);
       it = one_way_.erase(it);
     } else {
       ++it;
@@ -137,13 +131,17 @@ void Mapper::step(int iterations) {
   apply(change, iterations);
 }
 
+void Mapper::marginalise_one_way_frame(int frame_id) {
+  const auto t0 = StageClock::now();
+  solver_->marginalize({Key::frame_pose(std::uint32_t(frame_id))});
+  stats_.marginalise_ms += ms_since(t0);
+  builder_.forget_one_way_frame(frame_id);
+  ++stats_.marginalised;
+}
+
 void Mapper::finish(int iterations) {
   while (builder_.pairs_in_schedule() > 0) step(options_.mapping.iterations_per_step);
-  for (const OneWay& o : one_way_) {
-    solver_->marginalize({Key::frame_pose(std::uint32_t(o.frame_id))});
-    builder_.forget_one_way_frame(o.frame_id);
-    ++stats_.marginalised;
-  }
+  for (const OneWay& o : one_way_) marginalise_one_way_frame(o.frame_id);
   one_way_.clear();
   GraphBuilder::Change none;
   apply(none, iterations);

@@ -77,6 +77,8 @@ class Mapper {
  private:
   void apply(GraphBuilder::Change& change, int iterations);
   void publish_moved(bool all = false);
+  /// Folds a one-way frame into a linear prior on its keyframe and forgets it.
+  void marginalise_one_way_frame(int frame_id);
   void local_loops(const std::shared_ptr<MapKeyframe>& kf, const SE3d& T_wk, GraphBuilder::Change& change);
 
   SlamOptions options_;

@@ -15,6 +15,7 @@
 #include "features/pair_matching.h"
 #include "graph/incremental_solver.h"
 #include "graph/key.h"
+#include "slam/pose_distance.h"
 
 namespace df {
 
@@ -65,7 +66,7 @@ SfmMetrics sfm_metrics(const std::vector<SfmKeyframe>& kfs, const std::vector<SE
   for (std::size_t k = 1; k < kfs.size(); ++k) {
     const SE3d err = (T0_true.inverse() * kfs[k].T_wc_true).inverse() * (T0.inverse() * T_wc[k]);
     t2 += err.translation().squaredNorm();
-    const double angle = err.so3().log().norm() * 180.0 / M_PI;
+    const double angle = rotation_deg(err);
     r2 += angle * angle;
   }
   const double n = std::max<std::size_t>(1, kfs.size() - 1);

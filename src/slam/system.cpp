@@ -1,22 +1,22 @@
 #include "slam/system.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/pyramid.h"
 #include "features/keypoints.h"
 #include "net/depth_net.h"
 #include "slam/graph_builder.h"
+#include "slam/pose_distance.h"
 #include "slam/sfm_experiment.h"
+#include "slam/stopwatch.h"
+#include "track/relocaliser.h"
 
 namespace df {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-double rotation_deg(const SE3d& T) { return T.so3().log().norm() * 180.0 / M_PI; }
 
 /// Pixels whose gradient magnitude exceeds this count as texture [intensity per pixel].
 constexpr float kTextureGradient = 0.02f;
@@ -36,6 +36,7 @@ System::System(const SystemConfig& config, const net::DepthNet& net, RunMode mod
       mode_(mode),
       camera_(net.config().camera(0)),
       frame_levels_(std::max(config.tracker.levels, net.config().levels)),
+      factor_set_(parse_factor_set(config.slam.mapping.factors)),
       tracker_(config.tracker),
       detector_(std::make_unique<Detector>(config.features.keypoints)),
       mapper_(config.slam, config.factors, config.features, config.graph, config.tracker, net.config().levels) {
@@ -60,27 +61,26 @@ std::vector<std::shared_ptr<MapKeyframe>> System::keyframes() const {
 
 bool System::textureless(const SlamFrame& frame) const {
   const ImageF& img = frame.pyramid.size() > 1 ? frame.pyramid[1] : frame.pyramid[0];
+  const ImageGradients g = compute_gradients(img);
   int textured = 0;
-  for (int y = 1; y + 1 < img.height(); ++y)
-    for (int x = 1; x + 1 < img.width(); ++x) {
-      const float gx = 0.5f * (img(x + 1, y) - img(x - 1, y)), gy = 0.5f * (img(x, y + 1) - img(x, y - 1));
-      textured += gx * gx + gy * gy > kTextureGradient * kTextureGradient;
-    }
+  for (int y = 1; y + 1 < img.height(); ++y)  // inside the image: central differences only
+    for (int x = 1; x + 1 < img.width(); ++x)
+      textured += g.dx(x, y) * g.dx(x, y) + g.dy(x, y) * g.dy(x, y) > kTextureGradient * kTextureGradient;
   return textured < kMinTextureShare * img.width() * img.height();
 }
 
 std::shared_ptr<MapKeyframe> System::make_keyframe(const std::shared_ptr<const SlamFrame>& frame, const SE3d& T_wc) {
-  auto t0 = Clock::now();
+  auto t0 = StageClock::now();
   const net::Prediction p = net_.predict(frame->gray());
   std::vector<ProximityLevel> levels;
   for (const net::LevelPrediction& L : p.levels) levels.push_back({L.p0, L.J, L.log_b});
   const net::NetConfig& c = net_.config();
   auto network = std::make_shared<const Keyframe>(
-      df::make_keyframe(frame->gray(), camera_, std::move(levels), c.avg_depth, c.code_size));
+      df::make_keyframe(frame->pyramid, camera_, std::move(levels), c.avg_depth, c.code_size));
   const double network_ms = ms_since(t0);
-  t0 = Clock::now();
+  t0 = StageClock::now();
   FrameFeatures features;
-  if (parse_factor_set(config_.slam.mapping.factors) & kSfmReprojection) features = detector_->brisk.detect(frame->gray());
+  if (factor_set_ & kSfmReprojection) features = detector_->brisk.detect(frame->gray());
   const double features_ms = ms_since(t0);
   int id;
   {
@@ -88,7 +88,7 @@ std::shared_ptr<MapKeyframe> System::make_keyframe(const std::shared_ptr<const S
     id = int(keyframes_.size());
   }
   auto kf = std::make_shared<MapKeyframe>(id, frame, network, p.code.cast<double>(), std::move(features));
-  t0 = Clock::now();
+  t0 = StageClock::now();
   kf->publish(T_wc, kf->predicted_code(), config_.tracker.levels);
   const double snapshot_ms = ms_since(t0);
   {
@@ -190,23 +190,17 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
     // keyframe's pose; the few best by error are refined at full resolution and the best refined
     // alignment wins (the coarse error alone picks wrong keyframes too often after a jump).
     std::vector<std::shared_ptr<const TrackingSnapshot>> snaps;
-    for (const auto& kf : keyframes()) snaps.push_back(kf->snapshot());
-    struct Candidate {
-      int keyframe;
-      TrackResult coarse;
-    };
-    std::vector<Candidate> candidates;
-    for (int i = 0; i < int(snaps.size()); ++i) {
-      const TrackingProblem& p = *snaps[i]->problem;
-      const int level = std::min(config_.tracker.relocalisation_level, p.num_levels() - 1);
-      const TrackResult c = tracker_.track(p, frame.pyramid, snaps[i]->T_wk, level);
-      if (!c.lost) candidates.push_back({i, c});
+    std::vector<const TrackingProblem*> problems;
+    for (const auto& kf : keyframes()) {
+      snaps.push_back(kf->snapshot());
+      problems.push_back(snaps.back()->problem.get());
     }
-    std::sort(candidates.begin(), candidates.end(),
-              [](const Candidate& a, const Candidate& b) { return a.coarse.error < b.coarse.error; });
+    std::vector<RelocalisationResult> candidates = relocalisation_candidates(tracker_, problems, frame.pyramid);
+    candidates.erase(std::find_if(candidates.begin(), candidates.end(), [](const auto& c) { return c.track.lost; }),
+                     candidates.end());
     if (int(candidates.size()) > fe.relocalisation_candidates) candidates.resize(fe.relocalisation_candidates);
-    for (const Candidate& c : candidates) {
-      const TrackResult refined = tracker_.track(*snaps[c.keyframe]->problem, frame.pyramid, c.coarse.T_wc);
+    for (const RelocalisationResult& c : candidates) {
+      const TrackResult refined = tracker_.track(*problems[c.keyframe], frame.pyramid, c.track.T_wc);
       if (refined.lost || refined.inlier_ratio < fe.relocalisation_min_inlier_ratio) continue;
       if (!best.lost && refined.error >= best.error) continue;
       best = refined;
@@ -227,7 +221,7 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
   FrameRecord r;
   r.id = frame->id;
   r.timestamp = frame->timestamp;
-  const auto t0 = Clock::now();
+  const auto t0 = StageClock::now();
   if (textureless(*frame)) {
     r.lost = true;
     r.textureless = true;
@@ -299,7 +293,7 @@ void System::push(Job job) {
 }
 
 void System::run_job(Job& job, int keyframe_iterations) {
-  const auto t0 = Clock::now();
+  const auto t0 = StageClock::now();
   if (job.keyframe)
     mapper_.add_keyframe(job.keyframe, job.T_wc, keyframe_iterations);
   else
@@ -319,7 +313,7 @@ void System::offline_mapping() {
   // A step when there is something new or the map has not converged yet: the schedule moves on
   // and one-way frames age, as in realtime mode; a converged map with nothing new is left alone.
   if (mapper_.keyframes().empty() || (jobs.empty() && !mapper_.busy())) return;
-  const auto t0 = Clock::now();
+  const auto t0 = StageClock::now();
   mapper_.step(config_.slam.mapping.iterations_per_step);
   std::lock_guard<std::mutex> lock(timing_mutex_);
   timings_.mapping.push_back(ms_since(t0));
@@ -342,7 +336,7 @@ void System::mapping_loop() {
     if (job) {
       run_job(*job, config_.slam.mapping.iterations_per_step);
     } else if (!mapper_.keyframes().empty()) {
-      const auto t0 = Clock::now();
+      const auto t0 = StageClock::now();
       mapper_.step(config_.slam.mapping.iterations_per_step);
       std::lock_guard<std::mutex> lock(timing_mutex_);
       timings_.mapping.push_back(ms_since(t0));

@@ -128,6 +128,7 @@ class System {
   RunMode mode_;
   PinholeCamera camera_;
   int frame_levels_;
+  unsigned factor_set_;  ///< parsed slam.mapping.factors
   Tracker tracker_;
   struct Detector;
   std::unique_ptr<Detector> detector_;

@@ -18,4 +18,11 @@ struct RelocalisationResult {
 RelocalisationResult relocalise(Tracker& tracker, const std::vector<const TrackingProblem*>& keyframes,
                                 const std::vector<ImageF>& frame);
 
+/// The low-resolution alignment against every keyframe, ordered as relocalise() ranks them: those
+/// not lost first, then by error (ties keep the keyframes' order). relocalise() is the first one;
+/// callers that refine several candidates at full resolution take the first few.
+std::vector<RelocalisationResult> relocalisation_candidates(Tracker& tracker,
+                                                            const std::vector<const TrackingProblem*>& keyframes,
+                                                            const std::vector<ImageF>& frame);
+
 }  // namespace df

@@ -110,7 +110,9 @@ TEST(MapKeyframe, SnapshotsStayConsistentUnderConcurrentPublishing) {
     last = s->version;
     // The problem was built at the snapshot's own pose and code.
     EXPECT_EQ((s->problem->T_wk.translation() - s->T_wk.translation()).norm(), 0.0);
-    if (s->version > 1) EXPECT_NEAR(s->T_wk.translation().x(), 0.01 * double(s->version - 1), 1e-12);
+    if (s->version > 1) {
+      EXPECT_NEAR(s->T_wk.translation().x(), 0.01 * double(s->version - 1), 1e-12);
+    }
     ++reads;
   }
   publisher.join();
