@@ -4,10 +4,11 @@
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
+TSAN_BUILD ?= build-tsan
 JOBS ?= $(shell nproc)
 DEMO_OUT ?= demo_output
 
-.PHONY: setup demo test test-sanitize bench bench-suite fuzz clean report
+.PHONY: setup demo test test-sanitize test-tsan bench bench-suite fuzz clean report
 
 setup:
 	scripts/setup.sh $(BUILD) Release
@@ -25,6 +26,16 @@ test-sanitize: setup
 	cmake --build $(ASAN_BUILD) --parallel $(JOBS) --target test_core test_io fuzz_targets
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L '^(core|io|fuzz)$$'
+
+# The slam tests (snapshots under concurrent tracking and mapping, the realtime system) under
+# ThreadSanitizer. Not in CI (a second full build): run it when touching the system's threads.
+test-tsan: setup
+	@[ -f $(TSAN_BUILD)/build.ninja ] || cmake -S . -B $(TSAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
+	  -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread -DDFSLAM_BUILD_BENCH=OFF
+	cmake --build $(TSAN_BUILD) --parallel $(JOBS) --target test_slam
+	TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" $(TSAN_BUILD)/tests/slam/test_slam \
+	  --gtest_filter='MapKeyframe.*:System.RealtimeModeMapsOnItsOwnThread'
 
 # The HTML report of a run folder: make report RUN=runs/r1 [REPORT=runs/r1/report.html]
 RUN ?= demo_output
@@ -48,4 +59,4 @@ fuzz: setup
 	cmake --build $(FUZZ_BUILD) --parallel $(JOBS)
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) $(TSAN_BUILD)

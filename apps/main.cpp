@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "apps/commands.h"
+#include "apps/thread_budget.h"
 #include "core/error.h"
 #include "io/config_file.h"
 #include "io/interrupt_cleanup.h"
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
     spdlog::set_level(spdlog::level::from_str(log_level));
     if (!config_path.empty()) load_options_file(config_path, ctx.config);
     check_option_ranges(ctx.config);  // the file's values are checked as read; this catches the defaults
+    app::apply_thread_budget(ctx.config);
   });
 
   app::register_config_command(app, ctx);

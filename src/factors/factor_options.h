@@ -48,7 +48,7 @@ struct GeometricOptions {
   double sigma = 0.5;
   int samples = 1000;        ///< pixels of keyframe i sampled uniformly (with replacement)
   int seed = 0;              ///< seed of the sample set
-  bool resample = false;     ///< a new sample set at every linearisation (stochastic, see docs/factors.md)
+  bool resample = false;     ///< the slam mapper draws a new sample set every mapping step (stochastic, see docs/factors.md)
   int threads = 1;           ///< worker threads over samples (1000 samples: threading costs more than it gives)
   int block_size = 96;       ///< samples per Jacobian block
 
@@ -57,7 +57,7 @@ struct GeometricOptions {
     v.field("sigma", sigma, "depth residual scale [m]", Range::above(0));
     v.field("samples", samples, "number of sampled pixels of keyframe i, >= 1", Range::between(1, 100000000));
     v.field("seed", seed, "seed of the pixel sample", Range::at_least(0));
-    v.field("resample", resample, "draw a new pixel sample at every linearisation");
+    v.field("resample", resample, "slam: draw a new pixel sample every mapping step");
     v.field("threads", threads, "worker threads over samples, >= 1", Range::threads());
     v.field("block_size", block_size, "samples per Jacobian block, >= 1", Range::between(1, 1048576));
   }

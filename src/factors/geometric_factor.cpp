@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/robust_kernel.h"
-#include "factors/bilinear.h"
+#include "core/interpolation.h"
 #include "factors/dense_accumulator.h"
 #include "factors/depth_warp.h"
 #include "factors/relative_pose.h"
@@ -49,7 +49,7 @@ struct GeometricSetup {
     const int x = idx % w, y = idx / w;
     const S p = decode_proximity<S>(li.p0.data()[idx], li.jacobian(idx, C), code_i, C);
     if (!warp.warp(S(x), S(y), p, pt)) return false;
-    if (!inside_interpolation_domain(lj.width(), lj.height(), pt->u, pt->v)) return false;
+    if (!in_interpolation_domain(lj.width(), lj.height(), pt->u, pt->v)) return false;
     const BilinearStencil<S> st(lj.width(), lj.height(), pt->u, pt->v);
     const int wj = lj.width();
     const int corner[4] = {st.y0 * wj + st.x0, st.y0 * wj + st.x0 + 1, (st.y0 + 1) * wj + st.x0,
@@ -78,8 +78,14 @@ struct GeometricSetup {
 }  // namespace
 
 GeometricFactor::GeometricFactor(Key pose_i, Key code_i, Key pose_j, Key code_j, std::shared_ptr<const Keyframe> i,
-                                 std::shared_ptr<const Keyframe> j, int level, const GeometricOptions& options)
-    : Factor({pose_i, code_i, pose_j, code_j}), i_(std::move(i)), j_(std::move(j)), level_(level), options_(options) {
+                                 std::shared_ptr<const Keyframe> j, int level, const GeometricOptions& options,
+                                 std::uint64_t epoch)
+    : Factor({pose_i, code_i, pose_j, code_j}),
+      i_(std::move(i)),
+      j_(std::move(j)),
+      level_(level),
+      options_(options),
+      epoch_(epoch) {
   if (!i_ || !j_) throw std::invalid_argument("GeometricFactor: null keyframe");
   if (level < 0 || level >= i_->num_levels() || level >= j_->num_levels())
     throw std::invalid_argument("GeometricFactor: level " + std::to_string(level) + " missing");
@@ -87,6 +93,11 @@ GeometricFactor::GeometricFactor(Key pose_i, Key code_i, Key pose_j, Key code_j,
   if (i_->code_size() != j_->code_size()) throw std::invalid_argument("GeometricFactor: code sizes differ");
   if (i_->avg_depth() != j_->avg_depth()) throw std::invalid_argument("GeometricFactor: avg_depth differs");
   if (options_.samples < 1) throw std::invalid_argument("GeometricFactor: samples must be >= 1");
+}
+
+std::shared_ptr<GeometricFactor> GeometricFactor::resampled() const {
+  const std::vector<Key>& k = keys();
+  return std::make_shared<GeometricFactor>(k[0], k[1], k[2], k[3], i_, j_, level_, options_, epoch_ + 1);
 }
 
 std::vector<int> GeometricFactor::sample_of(std::uint64_t epoch) const {
@@ -100,8 +111,7 @@ std::vector<int> GeometricFactor::sample_of(std::uint64_t epoch) const {
 
 LinearFactor GeometricFactor::linearize(const Values& values) const {
   LinearFactor lf = zero_linear_factor(values);
-  const std::uint64_t epoch = options_.resample ? epoch_.fetch_add(1) + 1 : epoch_.load();
-  const std::vector<int> sample = sample_of(epoch);
+  const std::vector<int> sample = sample_of(epoch_);
   const GeometricSetup<float> s(*i_, *j_, level_, values, keys());
   const int C = s.C;
   const HuberKernel huber{options_.huber_delta};
@@ -144,7 +154,7 @@ LinearFactor GeometricFactor::linearize(const Values& values) const {
 }
 
 double GeometricFactor::error(const Values& values) const {
-  const std::vector<int> sample = sample_of(epoch_.load());
+  const std::vector<int> sample = sample_of(epoch_);
   const GeometricSetup<double> s(*i_, *j_, level_, values, keys());
   const HuberKernel huber{options_.huber_delta};
   const double inv_var = 1.0 / (options_.sigma * options_.sigma);
@@ -158,7 +168,7 @@ double GeometricFactor::error(const Values& values) const {
 }
 
 Eigen::VectorXd GeometricFactor::whitened_residuals(const Values& values) const {
-  const std::vector<int> sample = sample_of(epoch_.load());
+  const std::vector<int> sample = sample_of(epoch_);
   const GeometricSetup<double> s(*i_, *j_, level_, values, keys());
   Eigen::VectorXd out = Eigen::VectorXd::Zero(int(sample.size()));
   for (std::size_t k = 0; k < sample.size(); ++k) {

@@ -8,13 +8,12 @@
 // Error Σ ρ_Huber(r)/σ² (GeometricOptions). Samples whose proximity is invalid in i, whose point is
 // behind j, or whose warp leaves j's interpolation domain are skipped.
 //
-// The sample: sample k of epoch e is pixel hash(seed, e, k) mod (w·h) (with replacement). Without
-// resampling the epoch is always 0. With resampling every linearize() starts a new epoch and
-// error() evaluates the epoch of the latest linearisation, so the solver's linear model and its
-// exact evaluations of candidate steps see the same sample (the objective changes only when the
-// factor is relinearised).
+// The sample: sample k of epoch e is pixel hash(seed, e, k) mod (w·h) (with replacement). A factor
+// is immutable (the solver may linearise factors in parallel): its epoch is fixed at construction.
+// Resampling is an explicit step of the factor's owner, who replaces the factor by resampled() (the
+// slam graph builder does so every mapping step when GeometricOptions::resample is on), so the
+// solver's linear model and its exact evaluations of candidate steps always see the same sample.
 #include <Eigen/Core>
-#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -29,16 +28,19 @@ class GeometricFactor : public Factor {
  public:
   /// Both keyframes need depth at `level` and the same code size.
   GeometricFactor(Key pose_i, Key code_i, Key pose_j, Key code_j, std::shared_ptr<const Keyframe> i,
-                  std::shared_ptr<const Keyframe> j, int level, const GeometricOptions& options = {});
+                  std::shared_ptr<const Keyframe> j, int level, const GeometricOptions& options = {},
+                  std::uint64_t epoch = 0);
 
   LinearFactor linearize(const Values& values) const override;
   double error(const Values& values) const override;
 
-  /// r(x)/σ of every sample of the current epoch, 0 where skipped (no robust kernel; for tests).
+  /// r(x)/σ of every sample, 0 where skipped (no robust kernel; for tests).
   Eigen::VectorXd whitened_residuals(const Values& values) const;
-  /// The pixel indices (y·w + x at the level) of the current epoch's sample.
-  std::vector<int> sample() const { return sample_of(epoch_.load()); }
-  std::uint64_t epoch() const { return epoch_.load(); }
+  /// The pixel indices (y·w + x at the level) of this factor's sample.
+  std::vector<int> sample() const { return sample_of(epoch_); }
+  std::uint64_t epoch() const { return epoch_; }
+  /// The same factor on the next epoch's sample.
+  std::shared_ptr<GeometricFactor> resampled() const;
 
   int level() const { return level_; }
   const GeometricOptions& options() const { return options_; }
@@ -49,7 +51,7 @@ class GeometricFactor : public Factor {
   std::shared_ptr<const Keyframe> i_, j_;
   int level_;
   GeometricOptions options_;
-  mutable std::atomic<std::uint64_t> epoch_{0};
+  std::uint64_t epoch_;
 };
 
 }  // namespace df

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "core/robust_kernel.h"
-#include "factors/bilinear.h"
+#include "core/interpolation.h"
 #include "factors/dense_accumulator.h"
 #include "factors/depth_warp.h"
 #include "factors/relative_pose.h"
@@ -41,13 +41,13 @@ struct PhotometricSetup {
     const int x = idx % w, y = idx / w;
     const S p = decode_proximity<S>(li.p0.data()[idx], li.jacobian(idx, C), code, C);
     if (!warp.warp(S(x), S(y), p, pt)) return false;
-    if (!inside_interpolation_domain(lj.width(), lj.height(), pt->u, pt->v)) return false;
+    if (!in_interpolation_domain(lj.width(), lj.height(), pt->u, pt->v)) return false;
     if (gu == nullptr) {
-      *r = S(li.image.data()[idx]) - sample_bilinear(lj.image, pt->u, pt->v);
+      *r = S(li.image.data()[idx]) - bilinear(lj.image, pt->u, pt->v);
       return true;
     }
-    const Eigen::Matrix<S, 3, 1> s = exact_gradient ? sample_bilinear_with_gradient(lj.image, pt->u, pt->v)
-                                                    : sample_bilinear3(lj.image, lj.gx, lj.gy, pt->u, pt->v);
+    const Eigen::Matrix<S, 3, 1> s = exact_gradient ? bilinear_with_gradient(lj.image, pt->u, pt->v)
+                                                    : bilinear3(lj.image, lj.gx, lj.gy, pt->u, pt->v);
     *r = S(li.image.data()[idx]) - s[0];
     *gu = s[1];
     *gv = s[2];

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "core/robust_kernel.h"
-#include "factors/bilinear.h"
+#include "core/interpolation.h"
 #include "factors/depth_warp.h"
 
 namespace df {
@@ -17,7 +17,7 @@ ReprojectionFactor::ReprojectionFactor(Key pose_i, Key code_i, Key pose_j, std::
   const KeyframeLevel& l = i_->level(0);
   const int C = i_->code_size();
   for (const Correspondence& c : matches) {
-    if (!inside_interpolation_domain(l.width(), l.height(), c.x_i.x(), c.x_i.y()) || !(c.weight >= 0)) continue;
+    if (!in_interpolation_domain(l.width(), l.height(), c.x_i.x(), c.x_i.y()) || !(c.weight >= 0)) continue;
     // The proximity at a fixed sub-pixel x_i is affine in the code: p̄ = Σ w_k p0_k + (Σ w_k J_k)·c.
     const BilinearStencil<double> st(l.width(), l.height(), c.x_i.x(), c.x_i.y());
     const Eigen::Vector4d w = st.weights();

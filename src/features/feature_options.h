@@ -105,8 +105,13 @@ struct FeatureOptions {
   KeypointOptions keypoints;
   MatcherOptions matching;
   VerificationOptions verification;
+  /// OpenCV's own thread pool (process-wide; set once at start, set_opencv_threads). 1: the
+  /// system's two threads (tracking, mapping) already fill two cores, and OpenCV's pool on top
+  /// only adds contention.
+  int opencv_threads = 1;
 
   void visit(OptionsVisitor& v) {
+    v.field("opencv_threads", opencv_threads, "OpenCV's thread pool (process-wide, set at start)", Range::threads());
     v.section("keypoints", keypoints, "BRISK detection and grid bucketing");
     v.section("matching", matching, "Hamming descriptor matching");
     v.section("verification", verification, "essential-matrix RANSAC");

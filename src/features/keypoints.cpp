@@ -11,6 +11,8 @@
 #include "core/image_cv.h"
 
 namespace df {
+
+void set_opencv_threads(int threads) { cv::setNumThreads(std::max(1, threads)); }
 namespace {
 
 void check_options(const KeypointOptions& o) {

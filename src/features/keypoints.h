@@ -55,6 +55,10 @@ class BriskDetector {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Sets OpenCV's thread pool, which is process-wide: the program calls it once at start
+/// (apps/thread_budget.cpp), never a constructor.
+void set_opencv_threads(int threads);
+
 /// Indices into `candidates` of those that grid bucketing keeps: each of the
 /// grid_cols × grid_rows cells of a width × height image keeps its strongest
 /// ceil(max_keypoints / cells), then (with `redistribute`) the strongest of the rest fill what is

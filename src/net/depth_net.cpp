@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 
 #include "core/error.h"
 #include "net/depth_net_impl.h"
@@ -76,13 +77,22 @@ DepthNet::DepthNet(DepthNet&&) noexcept = default;
 DepthNet& DepthNet::operator=(DepthNet&&) noexcept = default;
 const NetConfig& DepthNet::config() const { return impl_->config; }
 
+void set_torch_threads(int threads) { torch::set_num_threads(std::max(1, threads)); }
+
 DepthNet DepthNet::create(const NetConfig& config, std::uint64_t seed, const NetOptions& options) {
   config.validate("network config");
-  torch::set_num_threads(std::max(1, options.threads));
-  torch::manual_seed(seed);
   auto impl = std::make_unique<Impl>();
   impl->config = config;
-  impl->model = DepthCodeModel(config);
+  {
+    // Seeded initialisation without changing the process's random state: the default generator's
+    // state is put back afterwards (the thread count is the program's, set_torch_threads).
+    at::Generator gen = at::detail::getDefaultCPUGenerator();
+    std::lock_guard<std::mutex> lock(gen.mutex());
+    const at::Tensor state = gen.get_state();
+    gen.set_current_seed(seed);
+    impl->model = DepthCodeModel(config);
+    gen.set_state(state);
+  }
   impl->threads = std::max(1, options.threads);
   impl->model->eval();
   return DepthNet(std::move(impl));

@@ -21,7 +21,7 @@ namespace df::net {
 
 struct NetOptions {
   std::string model = "";  ///< model folder (config.json + weights.pt); empty = the shipped default
-  int threads = 2;         ///< torch intra-op threads at inference
+  int threads = 2;         ///< torch intra-op threads at inference (process-wide: set_torch_threads)
   void visit(OptionsVisitor& v) {
     v.field("model", model, "network model folder (config.json + weights.pt); empty: the shipped models/default");
     v.field("threads", threads, "torch threads used by the network at inference", Range::threads());
@@ -30,6 +30,10 @@ struct NetOptions {
 
 /// The shipped model folder (models/default in the source tree).
 std::string default_model_path();
+
+/// Sets libtorch's intra-op thread pool, which is process-wide: the program calls it once at
+/// start (apps/thread_budget.cpp), never a constructor. Without a call torch uses every core.
+void set_torch_threads(int threads);
 
 struct LevelPrediction {
   int width = 0, height = 0;

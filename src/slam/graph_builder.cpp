@@ -58,6 +58,17 @@ void GraphBuilder::add_photometric(Pair& p, Change& change) {
   want(change, &p.pho_ba);
 }
 
+void GraphBuilder::add_geometric(Pair& p, std::shared_ptr<const GeometricFactor> ab,
+                                 std::shared_ptr<const GeometricFactor> ba, Change& change) {
+  change.factors.push_back(ab);
+  change.factors.push_back(ba);
+  if (!factors_.geometric.resample) return;  // fixed samples: nothing to replace later
+  p.geo_ab = std::move(ab);
+  p.geo_ba = std::move(ba);
+  change.wanted.emplace_back(change.factors.size() - 2, &p.geo_ab_id);
+  want(change, &p.geo_ba_id);
+}
+
 int GraphBuilder::connect(const std::shared_ptr<const MapKeyframe>& x, const std::shared_ptr<const MapKeyframe>& y,
                           bool loop, Change& change) {
   if (x->id() == y->id()) throw std::invalid_argument("GraphBuilder::connect: a keyframe with itself");
@@ -89,12 +100,12 @@ int GraphBuilder::connect(const std::shared_ptr<const MapKeyframe>& x, const std
     }
   }
   if (factor_set_ & kSfmGeometric) {
-    change.factors.push_back(std::make_shared<GeometricFactor>(p.a->pose_key(), p.a->code_key(), p.b->pose_key(),
-                                                               p.b->code_key(), p.a->network(), p.b->network(), 0,
-                                                               factors_.geometric));
-    change.factors.push_back(std::make_shared<GeometricFactor>(p.b->pose_key(), p.b->code_key(), p.a->pose_key(),
-                                                               p.a->code_key(), p.b->network(), p.a->network(), 0,
-                                                               factors_.geometric));
+    add_geometric(p,
+                  std::make_shared<GeometricFactor>(p.a->pose_key(), p.a->code_key(), p.b->pose_key(), p.b->code_key(),
+                                                    p.a->network(), p.b->network(), 0, factors_.geometric),
+                  std::make_shared<GeometricFactor>(p.b->pose_key(), p.b->code_key(), p.a->pose_key(), p.a->code_key(),
+                                                    p.b->network(), p.a->network(), 0, factors_.geometric),
+                  change);
     p.geometric = true;
   }
   return matches;
@@ -113,6 +124,12 @@ void GraphBuilder::forget_one_way_frame(int frame_id) { one_way_.erase(frame_id)
 
 void GraphBuilder::advance_schedule(Change& change) {
   for (auto& [key, p] : pairs_) {
+    if (p.geo_ab && p.geo_ab_id != 0 && p.geo_ba_id != 0) {
+      change.remove.push_back(p.geo_ab_id);
+      change.remove.push_back(p.geo_ba_id);
+      p.geo_ab_id = p.geo_ba_id = 0;
+      add_geometric(p, p.geo_ab->resampled(), p.geo_ba->resampled(), change);
+    }
     if (p.level == 0) continue;
     if (++p.steps < std::max(1, mapping_.steps_per_level)) continue;
     if (p.pho_ab == 0 || p.pho_ba == 0) continue;  // not committed yet

@@ -22,6 +22,8 @@
 
 namespace df {
 
+class GeometricFactor;
+
 /// Which factors connect keyframes (the sfm experiment's bit set: kSfmPhotometric, …).
 unsigned parse_factor_set(const std::string& text);
 
@@ -62,7 +64,9 @@ class GraphBuilder {
                          const std::shared_ptr<const MapKeyframe>& kf, Change& change);
   /// Removes a one-way frame's bookkeeping (the solver marginalises its variable).
   void forget_one_way_frame(int frame_id);
-  /// Pairs due to move one level finer: their photometric factors replaced by the finer ones.
+  /// One mapping step of the schedule: pairs due to move one level finer get their photometric
+  /// factors replaced by the finer ones; with factors.geometric.resample, every geometric factor is
+  /// replaced by its next sample.
   void advance_schedule(Change& change);
   /// After solver.update() of `change`: records the ids of the factors it asked for.
   void commit(Change& change, const UpdateStats& stats);
@@ -81,8 +85,13 @@ class GraphBuilder {
     int steps = 0;  ///< mapping steps at this level
     FactorId pho_ab = 0, pho_ba = 0;
     bool reprojection = false, geometric = false, loop = false;
+    /// The geometric factors (when resampled each step) and their ids.
+    std::shared_ptr<const GeometricFactor> geo_ab, geo_ba;
+    FactorId geo_ab_id = 0, geo_ba_id = 0;
   };
   void add_photometric(Pair& p, Change& change);
+  void add_geometric(Pair& p, std::shared_ptr<const GeometricFactor> ab, std::shared_ptr<const GeometricFactor> ba,
+                     Change& change);
   void want(Change& change, FactorId* id) const { change.wanted.emplace_back(change.factors.size() - 1, id); }
 
   MappingOptions mapping_;

@@ -80,15 +80,18 @@ TEST(GeometricFactor, SampleIsFixedUnlessResampling) {
   o.seed = 1;
   EXPECT_NE(make_factor(s, o)->sample(), first);
 
-  o.resample = true;
-  const auto stochastic = make_factor(s, o);
-  const std::vector<int> before = stochastic->sample();
-  const LinearFactor lf = stochastic->linearize(s.values);
-  EXPECT_EQ(stochastic->epoch(), 1u);
-  EXPECT_NE(stochastic->sample(), before);
-  // error() evaluates the sample of the latest linearisation, so the two agree.
-  EXPECT_NEAR(lf.error, stochastic->error(s.values), 1e-5 * lf.error);
-  const auto check = numerical::check_gradient(*stochastic, s.values, 1e-7);  // linearises once more
+  // Resampling is explicit: linearising never changes the sample; resampled() is the next epoch.
+  const std::shared_ptr<GeometricFactor> next = fixed->resampled();
+  EXPECT_EQ(fixed->epoch(), 0u);
+  EXPECT_EQ(next->epoch(), 1u);
+  EXPECT_EQ(next->keys(), fixed->keys());
+  EXPECT_NE(next->sample(), first);
+  EXPECT_EQ(next->resampled()->sample(), fixed->resampled()->resampled()->sample());
+  const LinearFactor lf = next->linearize(s.values);
+  EXPECT_EQ(next->epoch(), 1u);
+  // error() evaluates the same sample as linearize(), so the two agree.
+  EXPECT_NEAR(lf.error, next->error(s.values), 1e-5 * lf.error);
+  const auto check = numerical::check_gradient(*next, s.values, 1e-7);
   EXPECT_TRUE(check.ok(1e-3)) << check.report;
 }
 

@@ -10,6 +10,7 @@
 #include "core/image_ops.h"
 #include "factors/keyframe.h"
 #include "io/open_sequence.h"
+#include "factors/geometric_factor.h"
 #include "factors/photometric_factor.h"
 #include "slam/graph_builder.h"
 #include "slam/map_keyframe.h"
@@ -168,6 +169,47 @@ TEST(GraphBuilder, KeysFactorsAndTheCoarseToFineSchedule) {
   EXPECT_TRUE(none.empty());
   const auto edges = builder.edges();
   EXPECT_EQ(edges.size(), 2u);  // photometric and reprojection between 0 and 1
+}
+
+TEST(GraphBuilder, ResamplingReplacesGeometricFactorsEachStep) {
+  const Fixture f = open_fixture();
+  auto a = keyframe_of(f, 0, 0), b = keyframe_of(f, 1, 6);
+  MappingOptions mo;
+  mo.coarsest_level = 0;  // no photometric schedule: only the resampling changes the graph
+  FactorOptions fo;
+  fo.geometric.resample = true;
+  GraphBuilder builder(mo, fo, FeatureOptions(), parse_factor_set("pho+geo"), 3);
+  GraphOptions go;
+  go.max_iterations_per_update = 1;
+  IncrementalSolver solver(go);
+  GraphBuilder::Change c;
+  builder.add_keyframe(*a, a->snapshot()->T_wk, c);
+  builder.add_keyframe(*b, b->snapshot()->T_wk, c);
+  builder.connect(a, b, false, c);
+  builder.commit(c, solver.update(c.factors, c.values, c.remove));
+  const std::size_t factors = solver.num_factors();
+  std::vector<int> previous;
+  for (std::uint64_t step = 1; step <= 2; ++step) {
+    GraphBuilder::Change next;
+    builder.advance_schedule(next);
+    ASSERT_EQ(next.remove.size(), 2u);
+    ASSERT_EQ(next.factors.size(), 2u);
+    const auto* geo = dynamic_cast<const GeometricFactor*>(next.factors[0].get());
+    ASSERT_NE(geo, nullptr);
+    EXPECT_EQ(geo->epoch(), step);
+    EXPECT_NE(geo->sample(), previous);
+    previous = geo->sample();
+    for (FactorId id : next.remove) EXPECT_NE(dynamic_cast<const GeometricFactor*>(&solver.factor(id)), nullptr);
+    builder.commit(next, solver.update(next.factors, next.values, next.remove));
+    EXPECT_EQ(solver.num_factors(), factors);
+  }
+  // Without resampling the same graph stays as it is.
+  GraphBuilder fixed(mo, FactorOptions(), FeatureOptions(), parse_factor_set("pho+geo"), 3);
+  GraphBuilder::Change d;
+  fixed.connect(a, b, false, d);
+  GraphBuilder::Change none;
+  fixed.advance_schedule(none);
+  EXPECT_TRUE(none.empty());
 }
 
 TEST(GraphBuilder, OneWayFramesAndFactorSets) {
