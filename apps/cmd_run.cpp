@@ -2,7 +2,9 @@
 // ScanNet, image folder + calibration, video, camera), monocular: the dataset's depth is read only
 // by --eval. Writes the outputs of slam/run_outputs.h into DIR, staged in a sibling folder and
 // renamed into place at the end, so DIR is either complete or absent; SIGINT / SIGTERM end the run
-// early and the outputs of the frames so far are written.
+// early and the outputs of the frames so far are written. --save-map FILE writes the map at the end
+// (slam/map_file.h); --load-map FILE starts from one, to continue mapping or, with --localize, to
+// track and relocalise in it without changing it.
 #include <cstdio>
 #include <memory>
 
@@ -32,7 +34,10 @@ void register_run_command(CLI::App& root, Context& ctx) {
   cmd->add_flag("--eval", a->eval, "evaluate against the dataset's ground truth (ATE Sim3, RPE, keyframe depth)");
   cmd->add_option("--first", a->first, "first frame index")->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-frames", a->max_frames, "stop after this many frames (0: all)")->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--force", a->force, "replace an existing output folder");
+  cmd->add_option("--save-map", a->save_map, "write the whole map to this file at the end (must not exist unless --force)");
+  cmd->add_option("--load-map", a->load_map, "start from a map saved by --save-map: new keyframes join it");
+  cmd->add_flag("--localize", a->localize, "with --load-map: only track and relocalise in the map, never change it");
+  cmd->add_flag("--force", a->force, "replace an existing output folder (and --save-map file)");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->callback([&ctx, a] { run_command(ctx, *a); });
 }

@@ -27,5 +27,6 @@ void register_place_commands(CLI::App& root, Context& ctx);  // cmd_place.cpp: v
 void register_bench_command(CLI::App& root, Context& ctx);   // cmd_bench.cpp: bench, bench compare
 void register_report_command(CLI::App& root, Context& ctx);  // cmd_report.cpp
 void register_view_command(CLI::App& root, Context& ctx);    // cmd_view.cpp
+void register_map_commands(CLI::App& root, Context& ctx);    // cmd_map.cpp: map info, map export
 
 }  // namespace df::app

@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   app::register_bench_command(app, ctx);
   app::register_report_command(app, ctx);
   app::register_view_command(app, ctx);
+  app::register_map_commands(app, ctx);
 
   try {
     app.parse(argc, argv);

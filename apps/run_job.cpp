@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <system_error>
 
@@ -14,6 +15,8 @@
 #include "io/open_sequence.h"
 #include "net/depth_net.h"
 #include "slam/frame.h"
+#include "slam/map_file.h"
+#include "slam/map_state.h"
 #include "slam/run_evaluation.h"
 #include "slam/run_outputs.h"
 #include "slam/sequence_runner.h"
@@ -29,10 +32,28 @@ bool is_run_output(const fs::path& p) {
   return fs::exists(p / "summary.json", ec) && fs::exists(p / "trajectory.txt", ec);
 }
 
+/// A map file --save-map may replace with --force: one that dfslam wrote (anything else is the user's).
+bool is_map_file(const fs::path& p) {
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) return false;
+  std::ifstream in(p, std::ios::binary);
+  char head[7] = {};
+  return in.read(head, sizeof head) && std::string(head, sizeof head) == "DFSLMAP";
+}
+
 }  // namespace
 
 RunResult run_slam(Context& ctx, const RunArgs& a) {
   if (a.out.empty()) throw UsageError("--out: an empty path");
+  if (a.localize && a.load_map.empty()) throw UsageError("--localize needs --load-map FILE (the map to localise in)");
+  if (a.localize && !a.save_map.empty())
+    throw UsageError("--save-map with --localize: a localisation run does not change its map");
+  if (!a.save_map.empty()) {
+    std::error_code ec;
+    if (a.force && fs::exists(a.save_map, ec) && !is_map_file(a.save_map))
+      throw InputError(a.save_map, "exists and is not a dfslam map: not replaced, even with --force");
+    check_output_file(a.save_map, a.force ? Overwrite::kYes : Overwrite::kNo);
+  }
   AtomicFolder staged(a.out, a.force ? Overwrite::kYes : Overwrite::kNo, is_run_output);
   std::optional<DatasetKind> kind;
   if (!a.kind.empty()) kind = dataset_kind_from_string(a.kind);
@@ -43,7 +64,15 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
 
   net::NetOptions no = ctx.config.net;
   if (!a.model.empty()) no.model = a.model;
-  const net::DepthNet network = net::DepthNet::load(no.model.empty() ? net::default_model_path() : no.model, no);
+  const std::string model = no.model.empty() ? net::default_model_path() : no.model;
+  const net::DepthNet network = net::DepthNet::load(model, no);
+  const std::uint64_t model_hash = model_folder_hash(model);
+  std::optional<MapState> loaded;
+  if (!a.load_map.empty()) {
+    loaded = load_map_file(a.load_map);
+    const net::NetConfig& nc = network.config();
+    check_map_identity(*loaded, {model_hash, nc.camera(0), nc.avg_depth, nc.code_size, nc.levels}, a.load_map);
+  }
 
   SystemConfig sc;
   sc.slam = ctx.config.slam;
@@ -53,6 +82,14 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   sc.features = ctx.config.features;
   sc.graph = ctx.config.graph;
   System system(sc, network, a.realtime ? RunMode::kRealtime : RunMode::kOffline);
+  if (loaded) {
+    try {
+      system.load_map(*loaded, a.localize);
+    } catch (const InputError& e) {
+      throw InputError(a.load_map, e.what());
+    }
+    loaded.reset();  // the system holds what it needs
+  }
   const FramePipeline pipeline(seq->calibration().colour, system.camera(), system.frame_levels(),
                                seq->calibration().source.empty() ? a.source : seq->calibration().source);
 
@@ -89,7 +126,15 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   result.summary["source"] = a.source;
   result.summary["factors"] = sc.slam.mapping.factors;
   result.summary["mode"] = a.realtime ? "realtime" : "offline";
+  if (!a.load_map.empty()) result.summary["map_loaded"] = a.load_map;
+  if (a.localize) result.summary["localize"] = true;
+  if (!a.save_map.empty()) result.summary["map_saved"] = a.save_map;
   write_run_outputs(staged.path().string(), system, result.summary, ctx.config.slam.output);
+  if (!a.save_map.empty()) {
+    MapState map = system.export_map();
+    map.model_hash = model_hash;
+    save_map_file(a.save_map, map, a.force ? Overwrite::kYes : Overwrite::kNo);
+  }
   staged.commit();
   result.out = a.out;
   return result;

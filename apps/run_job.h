@@ -11,6 +11,9 @@ namespace df::app {
 
 struct RunArgs {
   std::string source, out, kind, calib, model, factors;
+  std::string save_map;  ///< write the map here at the end (slam/map_file.h); empty: none
+  std::string load_map;  ///< start from this saved map; empty: a new map
+  bool localize = false; ///< with load_map: track and relocalise in the map without changing it
   bool realtime = false, eval = false, force = false, quiet = false;
   int first = 0, max_frames = 0;
 };

@@ -1,4 +1,4 @@
-# One target per text parser (fuzz_NAME.cpp, seeds in corpus/NAME/; see README.md).
+# One target per parser (text formats, the vocabulary and map files) (fuzz_NAME.cpp, seeds in corpus/NAME/; see README.md).
 #   -DDFSLAM_FUZZ=ON (clang): libFuzzer executables, run e.g.
 #       build-fuzz/fuzz/fuzz_NAME -max_total_time=120 <copy of corpus/NAME>
 #   otherwise: each target is linked with replay_main.cpp and ctest replays its seed corpus.
@@ -17,5 +17,8 @@ foreach(src ${fuzz_sources})
     add_test(NAME ${name}_corpus COMMAND ${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus})
     set_tests_properties(${name}_corpus PROPERTIES LABELS fuzz)
     add_dependencies(fuzz_targets ${name})
+  endif()
+  if(name STREQUAL "fuzz_map_file")  # the map format lives in slam (it holds the system's types)
+    target_link_libraries(${name} PRIVATE df::slam)
   endif()
 endforeach()

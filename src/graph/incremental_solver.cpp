@@ -66,6 +66,16 @@ void IncrementalSolver::remove_factor(FactorId id) {
 
 UpdateStats IncrementalSolver::update(const std::vector<std::shared_ptr<const Factor>>& new_factors,
                                       const Values& new_values, const std::vector<FactorId>& remove_factors) {
+  return iterate(options_.max_iterations_per_update, apply_changes(new_factors, new_values, remove_factors));
+}
+
+UpdateStats IncrementalSolver::insert(const std::vector<std::shared_ptr<const Factor>>& new_factors,
+                                      const Values& new_values) {
+  return iterate(0, apply_changes(new_factors, new_values, {}));
+}
+
+UpdateStats IncrementalSolver::apply_changes(const std::vector<std::shared_ptr<const Factor>>& new_factors,
+                                             const Values& new_values, const std::vector<FactorId>& remove_factors) {
   // Check everything first, so that a bad request leaves the graph as it was.
   std::vector<FactorId> removed = remove_factors;
   std::sort(removed.begin(), removed.end());
@@ -86,7 +96,7 @@ UpdateStats IncrementalSolver::update(const std::vector<std::shared_ptr<const Fa
   add_values(new_values);
   UpdateStats stats;
   for (const auto& f : new_factors) stats.new_factor_ids.push_back(add_factor(f));
-  return iterate(options_.max_iterations_per_update, std::move(stats));
+  return stats;
 }
 
 UpdateStats IncrementalSolver::optimize(int max_iterations) { return iterate(max_iterations, UpdateStats()); }

@@ -95,6 +95,9 @@ class IncrementalSolver {
   /// existing variable, or a factor on an unknown variable.
   UpdateStats update(const std::vector<std::shared_ptr<const Factor>>& new_factors, const Values& new_values = {},
                      const std::vector<FactorId>& remove_factors = {});
+  /// As update() without removals and without any iteration: the variables keep exactly the
+  /// values given (e.g. a map read back from a file). Same checks and exceptions as update().
+  UpdateStats insert(const std::vector<std::shared_ptr<const Factor>>& new_factors, const Values& new_values);
   /// More iterations on the current graph.
   UpdateStats optimize(int max_iterations);
 
@@ -158,6 +161,9 @@ class IncrementalSolver {
   };
 
   void add_values(const Values& values);
+  /// update()'s checks and changes, without iterating.
+  UpdateStats apply_changes(const std::vector<std::shared_ptr<const Factor>>& new_factors, const Values& new_values,
+                            const std::vector<FactorId>& remove_factors);
   FactorId add_factor(std::shared_ptr<const Factor> factor);
   void remove_factor(FactorId id);
   void rebuild_structure();

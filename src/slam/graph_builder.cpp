@@ -44,7 +44,67 @@ void GraphBuilder::add_keyframe(const MapKeyframe& kf, const SE3d& T_wk, Change&
   if (first_keyframe_) {
     change.factors.push_back(make_pose_prior(kf.pose_key(), T_wk, factors_.pose_prior));
     first_keyframe_ = false;
+    gauge_pose_ = T_wk;
   }
+}
+
+void GraphBuilder::restore_keyframe(const MapKeyframe& kf, const SE3d& T_wk, const Eigen::VectorXd& code,
+                                    const SE3d& gauge_pose, Change& change) {
+  change.values.insert(kf.pose_key(), T_wk);
+  change.values.insert(kf.code_key(), code);
+  change.factors.push_back(mapping_.prior_on_prediction
+                               ? make_code_prior(kf.code_key(), kf.predicted_code(), factors_.code_prior)
+                               : make_code_prior(kf.code_key(), int(kf.predicted_code().size()), factors_.code_prior));
+  if (first_keyframe_) {
+    change.factors.push_back(make_pose_prior(kf.pose_key(), gauge_pose, factors_.pose_prior));
+    first_keyframe_ = false;
+    gauge_pose_ = gauge_pose;
+  }
+}
+
+int GraphBuilder::restore_pair(const std::shared_ptr<const MapKeyframe>& x, const std::shared_ptr<const MapKeyframe>& y,
+                               bool reprojection, bool geometric, bool loop, Change& change) {
+  if (x->id() == y->id()) throw std::invalid_argument("GraphBuilder::restore_pair: a keyframe with itself");
+  const auto key = ordered(x->id(), y->id());
+  if (pairs_.count(key)) throw std::invalid_argument("GraphBuilder::restore_pair: the pair exists");
+  Pair& p = pairs_[key];
+  p.a = x->id() < y->id() ? x : y;
+  p.b = x->id() < y->id() ? y : x;
+  p.level = 0;  // a saved map is converged: every pair is at the finest level
+  p.loop = loop;
+  add_photometric(p, change);
+  int matches = 0;
+  if (reprojection && (factor_set_ & kSfmReprojection)) matches = add_reprojection(p, change);
+  if (geometric && (factor_set_ & kSfmGeometric)) add_geometric(p, change);
+  return matches;
+}
+
+int GraphBuilder::add_reprojection(Pair& p, Change& change) {
+  const PairMatches pm = match_pair(p.a->features(), p.b->features(), p.a->network()->level(0).camera, features_);
+  if (pm.pairs.empty()) return 0;
+  std::vector<Correspondence> ab, ba;
+  for (const PixelPair& m : pm.pairs) {
+    ab.push_back({m.x_i.cast<double>(), m.x_j.cast<double>(), 1.0});
+    ba.push_back({m.x_j.cast<double>(), m.x_i.cast<double>(), 1.0});
+  }
+  change.factors.push_back(std::make_shared<ReprojectionFactor>(p.a->pose_key(), p.a->code_key(), p.b->pose_key(),
+                                                                p.a->network(), p.b->network()->level(0).camera, ab,
+                                                                factors_.reprojection));
+  change.factors.push_back(std::make_shared<ReprojectionFactor>(p.b->pose_key(), p.b->code_key(), p.a->pose_key(),
+                                                                p.b->network(), p.a->network()->level(0).camera, ba,
+                                                                factors_.reprojection));
+  p.reprojection = true;
+  return int(pm.pairs.size());
+}
+
+void GraphBuilder::add_geometric(Pair& p, Change& change) {
+  change.factors.push_back(std::make_shared<GeometricFactor>(p.a->pose_key(), p.a->code_key(), p.b->pose_key(),
+                                                             p.b->code_key(), p.a->network(), p.b->network(), 0,
+                                                             factors_.geometric));
+  change.factors.push_back(std::make_shared<GeometricFactor>(p.b->pose_key(), p.b->code_key(), p.a->pose_key(),
+                                                             p.a->code_key(), p.b->network(), p.a->network(), 0,
+                                                             factors_.geometric));
+  p.geometric = true;
 }
 
 void GraphBuilder::add_photometric(Pair& p, Change& change) {

@@ -60,6 +60,15 @@ class GraphBuilder {
   /// A one-way frame: pose variable at T_wc and the photometric factor from keyframe `kf` into it.
   void add_one_way_frame(int frame_id, const std::shared_ptr<const Keyframe>& images, const SE3d& T_wc,
                          const std::shared_ptr<const MapKeyframe>& kf, Change& change);
+  /// A keyframe of a saved map: its variables at T_wk and `code` (not the prediction), its code
+  /// prior, and for the first keyframe the gauge's pose prior at `gauge_pose`.
+  void restore_keyframe(const MapKeyframe& kf, const SE3d& T_wk, const Eigen::VectorXd& code, const SE3d& gauge_pose,
+                        Change& change);
+  /// A pair of a saved map, converged: photometric factors at level 0, reprojection factors
+  /// (matches recomputed from the saved features) and geometric factors where the saved pair had
+  /// them and the factor set has them. Returns the matches used.
+  int restore_pair(const std::shared_ptr<const MapKeyframe>& a, const std::shared_ptr<const MapKeyframe>& b,
+                   bool reprojection, bool geometric, bool loop, Change& change);
   /// Removes a one-way frame's bookkeeping (the solver marginalises its variable).
   void forget_one_way_frame(int frame_id);
   /// Pairs due to move one level finer: their photometric factors replaced by the finer ones.
@@ -72,6 +81,8 @@ class GraphBuilder {
   int pairs_in_schedule() const;
   std::vector<GraphEdge> edges() const;
   unsigned factor_set() const { return factor_set_; }
+  /// The mean of the pose prior on the first keyframe (identity until one is added).
+  const SE3d& gauge_pose() const { return gauge_pose_; }
 
  private:
   static std::pair<int, int> ordered(int a, int b) { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); }
@@ -83,6 +94,8 @@ class GraphBuilder {
     bool reprojection = false, geometric = false, loop = false;
   };
   void add_photometric(Pair& p, Change& change);
+  int add_reprojection(Pair& p, Change& change);  ///< restore_pair's; returns the matches
+  void add_geometric(Pair& p, Change& change);    ///< restore_pair's
   void want(Change& change, FactorId* id) const { change.wanted.emplace_back(change.factors.size() - 1, id); }
 
   MappingOptions mapping_;
@@ -91,6 +104,7 @@ class GraphBuilder {
   unsigned factor_set_;
   int network_levels_;
   bool first_keyframe_ = true;
+  SE3d gauge_pose_;
   std::map<std::pair<int, int>, Pair> pairs_;
   std::map<int, int> one_way_;  ///< frame id → keyframe id
 };

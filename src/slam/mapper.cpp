@@ -1,10 +1,14 @@
 #include "slam/mapper.h"
 
+#include "graph/linear_prior_factor.h"
+#include "slam/map_state.h"
 #include "slam/pose_distance.h"
 #include "slam/stopwatch.h"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <stdexcept>
 
 
 namespace df {
@@ -179,6 +183,53 @@ MapEstimate Mapper::estimate() const {
 
 Eigen::MatrixXd Mapper::code_covariance(int keyframe_id) {
   return solver_->marginal_covariance(keyframes_.at(keyframe_id)->code_key());
+}
+
+void Mapper::export_graph(MapState& map) const {
+  if (!one_way_.empty()) throw std::logic_error("Mapper::export_graph: one-way frames are left (call finish() first)");
+  std::map<std::pair<int, int>, SavedPair> pairs;
+  for (const GraphEdge& e : builder_.edges()) {
+    if (e.kind == EdgeKind::kOneWay) continue;
+    SavedPair& p = pairs[{e.i, e.j}];
+    p.i = e.i, p.j = e.j;
+    p.loop = p.loop || e.loop;
+    if (e.kind == EdgeKind::kReprojection) p.reprojection = true;
+    if (e.kind == EdgeKind::kGeometric) p.geometric = true;
+  }
+  map.pairs.clear();
+  for (const auto& kv : pairs) map.pairs.push_back(kv.second);
+  map.priors.clear();
+  for (FactorId id : solver_->factor_ids())
+    if (const auto* prior = dynamic_cast<const LinearPriorFactor*>(&solver_->factor(id)))
+      map.priors.push_back({prior->linear(), prior->linearization_points()});
+  map.gauge_pose = builder_.gauge_pose();
+}
+
+void Mapper::restore(const std::vector<std::shared_ptr<MapKeyframe>>& keyframes, const MapState& map) {
+  if (!keyframes_.empty() || solver_->num_variables() != 0)
+    throw std::logic_error("Mapper::restore: the mapper already holds a map");
+  if (keyframes.size() != map.keyframes.size()) throw std::invalid_argument("Mapper::restore: keyframes and map differ");
+  GraphBuilder::Change change;
+  MapEstimate e;
+  for (std::size_t k = 0; k < keyframes.size(); ++k) {
+    const SavedKeyframe& s = map.keyframes[k];
+    builder_.restore_keyframe(*keyframes[k], s.T_wk, s.code, map.gauge_pose, change);
+    e.T_wk.push_back(s.T_wk);
+    e.codes.push_back(s.code);
+  }
+  for (const SavedPair& p : map.pairs)
+    stats_.matches += builder_.restore_pair(keyframes.at(p.i), keyframes.at(p.j), p.reprojection, p.geometric, p.loop,
+                                            change);
+  for (const SavedPrior& p : map.priors)
+    change.factors.push_back(std::make_shared<LinearPriorFactor>(p.linear, p.linearization_points));
+  const UpdateStats s = solver_->insert(change.factors, change.values);
+  builder_.commit(change, s);
+  keyframes_ = keyframes;
+  converged_ = true;
+  // The estimate is the saved one as it was written (the solver's θ ⊕ 0 may differ from it in the
+  // last bit of a quaternion, which is renormalised by the product).
+  std::lock_guard<std::mutex> lock(estimate_mutex_);
+  estimate_ = std::move(e);
 }
 
 }  // namespace df

@@ -24,6 +24,8 @@
 
 namespace df {
 
+struct MapState;
+
 /// Keyframe poses and codes as of the last mapping step, by keyframe id.
 struct MapEstimate {
   std::vector<SE3d> T_wk;
@@ -73,6 +75,14 @@ class Mapper {
   Eigen::MatrixXd code_covariance(int keyframe_id);
   const MapperStats& stats() const { return stats_; }
   std::vector<GraphEdge> edges() const { return builder_.edges(); }
+
+  /// Saved maps (slam/map_state.h). export_graph fills the map's pairs, linear priors and gauge
+  /// pose (after finish(): no one-way frame is left). restore rebuilds a saved map's graph before
+  /// any other call: `keyframes` are the map's keyframes (ids 0, 1, …, snapshots published), their
+  /// variables take the saved estimate exactly (no solver iteration runs), the pairs' factors are
+  /// rebuilt at level 0 and the linear priors re-added as they were.
+  void export_graph(MapState& map) const;
+  void restore(const std::vector<std::shared_ptr<MapKeyframe>>& keyframes, const MapState& map);
 
  private:
   void apply(GraphBuilder::Change& change, int iterations);

@@ -11,6 +11,7 @@
 #include "io/image_file.h"
 #include "io/ply_file.h"
 #include "io/trajectory_file.h"
+#include "slam/keyframe_cloud.h"
 
 namespace df {
 namespace {
@@ -101,7 +102,6 @@ void write_run_outputs(const std::string& dir, System& system, const nlohmann::j
   fs::create_directories(root / "keyframes");
   const MapEstimate e = system.estimate();
   PointCloud cloud;
-  const int stride = std::max(1, o.cloud_stride);
   for (const auto& kf : system.keyframes()) {
     if (kf->id() >= int(e.codes.size())) continue;
     char name[32];
@@ -111,19 +111,7 @@ void write_run_outputs(const std::string& dir, System& system, const nlohmann::j
     write_png((root / "keyframes" / (std::string(name) + "_rgb.png")).string(), kf->frame().colour);
     write_depth_png((root / "keyframes" / (std::string(name) + "_depth.png")).string(), depth, kMillimetresPerMetre);
     write_depth_png((root / "keyframes" / (std::string(name) + "_sigma.png")).string(), sigma, kMillimetresPerMetre);
-    const PinholeCamera& cam = kf->network()->level(0).camera;
-    const SE3d& T = e.T_wk[kf->id()];
-    for (int y = 0; y < depth.height(); y += stride)
-      for (int x = 0; x < depth.width(); x += stride) {
-        const float d = depth(x, y);
-        if (!(d > 0)) continue;
-        const double rel = sigma(x, y) / d;
-        if (!(rel <= o.max_relative_sigma)) continue;
-        const Eigen::Vector3d p = T * cam.unproject(Eigen::Vector2d(x, y), double(d));
-        cloud.positions.push_back(p.cast<float>());
-        cloud.colours.push_back(kf->frame().colour(x, y));
-        cloud.confidence.push_back(float(std::exp(-rel / o.confidence_scale)));
-      }
+    add_keyframe_points(cloud, kf->network()->level(0).camera, depth, sigma, kf->frame().colour, e.T_wk[kf->id()], o);
   }
   write_ply((root / "map.ply").string(), cloud);
   write_file_atomic(root / "summary.json", summary.dump(2) + "\n");

@@ -9,6 +9,9 @@
 #include "features/keypoints.h"
 #include "net/depth_net.h"
 #include "slam/graph_builder.h"
+#include "slam/keyframe_cloud.h"
+#include "slam/map_file.h"
+#include "slam/map_state.h"
 #include "slam/pose_distance.h"
 #include "slam/sfm_experiment.h"
 #include "slam/stopwatch.h"
@@ -225,8 +228,11 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
   if (textureless(*frame)) {
     r.lost = true;
     r.textureless = true;
-  } else if (!last_tracked_) {
+  } else if (!last_tracked_ && keyframes().empty()) {
     start_map(frame, r);
+  } else if (!last_tracked_) {  // after load_map
+    relocalise_in_map(*frame, r);
+    if (r.relocalised) ++relocalised_;
   } else {
     track(*frame, r);
     if (r.relocalised) ++relocalised_;
@@ -247,7 +253,7 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
       const double ratio = r.T_kc.translation().norm() / std::max(1e-3, s->median_depth);
       const bool need = r.inlier_ratio < ks.min_inlier_ratio || ratio > ks.max_translation_ratio ||
                         rotation_deg(r.T_kc) > ks.max_rotation_deg;
-      if (need && frames_since_keyframe_ >= ks.min_frames_between) {
+      if (need && frames_since_keyframe_ >= ks.min_frames_between && !localize_) {
         const SE3d T_wc = s->T_wk * r.T_kc;
         auto kf = make_keyframe(frame, T_wc);
         r.keyframe = kf->id();
@@ -256,7 +262,7 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
         frames_since_keyframe_ = 0;
         tracked_since_one_way_ = 0;
         push({kf, nullptr, T_wc, -1});
-      } else if (config_.slam.mapping.one_way_every > 0 &&
+      } else if (!localize_ && config_.slam.mapping.one_way_every > 0 &&
                  ++tracked_since_one_way_ >= config_.slam.mapping.one_way_every) {
         tracked_since_one_way_ = 0;
         bool room;
@@ -355,7 +361,7 @@ void System::finish() {
   } else {
     offline_mapping();
   }
-  if (!mapper_.keyframes().empty()) mapper_.finish(config_.slam.mapping.iterations_new_keyframe * 3);
+  if (!mapper_.keyframes().empty() && !localize_) mapper_.finish(config_.slam.mapping.iterations_new_keyframe * 3);
 }
 
 Trajectory System::trajectory() const {
@@ -379,22 +385,102 @@ Trajectory System::keyframe_trajectory() const {
 
 ImageF System::depth_sigma(int id) {
   const auto kf = keyframes().at(id);
-  const Eigen::MatrixXd cov = mapper_.code_covariance(id);
   const Eigen::VectorXd code = mapper_.estimate().codes.at(id);
-  const KeyframeLevel& L = kf->network()->level(0);
-  const int C = kf->network()->code_size();
-  const double a = kf->network()->avg_depth();
-  const Eigen::MatrixXf covf = cov.cast<float>();
-  const Eigen::VectorXf codef = code.cast<float>();
-  ImageF sigma(L.width(), L.height(), 0.f);
-  for (int i = 0; i < L.width() * L.height(); ++i) {
-    const Eigen::Map<const Eigen::RowVectorXf> J(L.jacobian(i, C), C);
-    const float p = L.p0.data()[i] + J.dot(codef);
-    if (!(p > 0.f && p < 1.f)) continue;
-    const float var_p = std::max(0.f, (J * covf).dot(J));
-    sigma.data()[i] = float(a / (double(p) * p) * std::sqrt(var_p));
+  if (localize_) return depth_sigma_image(*kf->network(), code, loaded_covariances_.at(id));
+  return depth_sigma_image(*kf->network(), code, mapper_.code_covariance(id));
+}
+
+void System::relocalise_in_map(const SlamFrame& frame, FrameRecord& r) {
+  // As track()'s relocalisation, without a tracked pose to compare with.
+  const FrontEndOptions& fe = config_.slam.front_end;
+  std::vector<std::shared_ptr<const TrackingSnapshot>> snaps;
+  std::vector<const TrackingProblem*> problems;
+  for (const auto& kf : keyframes()) {
+    snaps.push_back(kf->snapshot());
+    problems.push_back(snaps.back()->problem.get());
   }
-  return sigma;
+  std::vector<RelocalisationResult> candidates = relocalisation_candidates(tracker_, problems, frame.pyramid);
+  candidates.erase(std::find_if(candidates.begin(), candidates.end(), [](const auto& c) { return c.track.lost; }),
+                   candidates.end());
+  if (int(candidates.size()) > fe.relocalisation_candidates) candidates.resize(fe.relocalisation_candidates);
+  r.lost = true;
+  for (const RelocalisationResult& c : candidates) {
+    const TrackResult refined = tracker_.track(*problems[c.keyframe], frame.pyramid, c.track.T_wc);
+    if (refined.lost || refined.inlier_ratio < fe.relocalisation_min_inlier_ratio) continue;
+    if (!r.lost && refined.error >= r.error) continue;
+    r.lost = false;
+    r.relocalised = true;
+    r.keyframe = c.keyframe;
+    r.inlier_ratio = refined.inlier_ratio;
+    r.error = refined.error;
+    r.T_kc = snaps[c.keyframe]->T_wk.inverse() * refined.T_wc;
+  }
+}
+
+void System::load_map(const MapState& map, bool localize) {
+  if (!records_.empty() || !keyframes().empty()) throw std::logic_error("System::load_map: only before the first frame");
+  const net::NetConfig& c = net_.config();
+  check_map_identity(map, {0, camera_, c.avg_depth, c.code_size, c.levels}, "the map");
+  if (!localize && parse_factor_set(map.factors) != factor_set_)
+    throw InputError("the map was made with factors " + map.factors + ", this run maps with " +
+                     config_.slam.mapping.factors + " (use the same --factors, or --localize)");
+  std::vector<std::shared_ptr<MapKeyframe>> kfs;
+  for (const SavedKeyframe& s : map.keyframes) {
+    if (int(s.pyramid.size()) < frame_levels_)
+      throw InputError("the map's keyframes have " + std::to_string(s.pyramid.size()) + " pyramid levels, this run needs " +
+                       std::to_string(frame_levels_) + " (track.tracker.levels)");
+    auto frame = std::make_shared<SlamFrame>();
+    frame->id = s.frame_id;
+    frame->timestamp = s.timestamp;
+    frame->colour = s.colour;
+    frame->pyramid = s.pyramid;
+    auto network = std::make_shared<const Keyframe>(
+        df::make_keyframe(frame->pyramid, camera_, s.network, c.avg_depth, c.code_size));
+    auto kf = std::make_shared<MapKeyframe>(s.id, frame, network, s.predicted_code, s.features);
+    kf->publish(s.T_wk, s.code, config_.tracker.levels);
+    kfs.push_back(kf);
+    loaded_covariances_.push_back(s.code_covariance);
+  }
+  mapper_.restore(kfs, map);
+  {
+    std::lock_guard<std::mutex> lock(keyframes_mutex_);
+    keyframes_ = kfs;
+  }
+  loaded_records_ = map.records;
+  localize_ = localize;
+}
+
+MapState System::export_map() {
+  if (localize_) throw std::logic_error("System::export_map: a localisation run does not change its map");
+  MapState m;
+  const net::NetConfig& c = net_.config();
+  m.camera = camera_;
+  m.avg_depth = c.avg_depth;
+  m.code_size = c.code_size;
+  m.network_levels = c.levels;
+  m.factors = config_.slam.mapping.factors;
+  const MapEstimate e = mapper_.estimate();
+  for (const auto& kf : keyframes()) {
+    if (kf->id() >= int(e.codes.size())) break;  // not mapped yet (finish() not called)
+    SavedKeyframe s;
+    s.id = kf->id();
+    s.frame_id = kf->frame().id;
+    s.timestamp = kf->frame().timestamp;
+    s.colour = kf->frame().colour;
+    s.pyramid = kf->frame().pyramid;
+    const Keyframe& net = *kf->network();
+    for (int l = 0; l < net.num_levels(); ++l) s.network.push_back({net.level(l).p0, net.level(l).J, net.level(l).log_b});
+    s.predicted_code = kf->predicted_code();
+    s.T_wk = e.T_wk[kf->id()];
+    s.code = e.codes[kf->id()];
+    s.code_covariance = mapper_.code_covariance(kf->id());
+    s.features = kf->features();
+    m.keyframes.push_back(std::move(s));
+  }
+  mapper_.export_graph(m);
+  m.records = loaded_records_;
+  m.records.insert(m.records.end(), records_.begin(), records_.end());
+  return m;
 }
 
 }  // namespace df

@@ -34,6 +34,7 @@ namespace df {
 namespace net {
 class DepthNet;
 }
+struct MapState;
 
 enum class RunMode {
   kOffline,   ///< every frame processed, mapping on the caller's thread to convergence, deterministic
@@ -87,6 +88,19 @@ class System {
   /// convergence (offline and realtime alike, so the outputs are the converged map).
   void finish();
 
+  /// Saved maps (slam/map_state.h, slam/map_file.h). load_map, before the first frame, starts the
+  /// system from a saved map: its keyframes (snapshots at the saved estimate), its graph (rebuilt
+  /// by the Mapper) and its frame records; the first frame is then relocalised against every
+  /// keyframe rather than starting a map. `localize`: the map is only tracked and relocalised in,
+  /// never changed (no keyframes, no one-way frames, no mapping). Throws InputError naming what
+  /// differs when the map's camera, a, code size or levels are not the network's, or (when
+  /// mapping continues) when it was made with another factor set.
+  void load_map(const MapState& map, bool localize);
+  /// After finish(): the whole map, the loaded map's frame records followed by this run's. Its
+  /// model_hash is left 0 for the caller to fill in. Not after load_map(…, localize = true).
+  MapState export_map();
+  bool localizing() const { return localize_; }
+
   /// Every tracked frame's pose at the current map, in input order (lost frames left out).
   Trajectory trajectory() const;
   /// Keyframe poses at the current map.
@@ -113,6 +127,8 @@ class System {
     int keyframe_id = -1;  ///< the one-way frame's keyframe
   };
   void start_map(const std::shared_ptr<const SlamFrame>& frame, FrameRecord& r);
+  /// The first frame after load_map: relocalised against every keyframe (lost if none fits).
+  void relocalise_in_map(const SlamFrame& frame, FrameRecord& r);
   std::shared_ptr<MapKeyframe> make_keyframe(const std::shared_ptr<const SlamFrame>& frame, const SE3d& T_wc);
   void track(const SlamFrame& frame, FrameRecord& r);
   int closest_keyframe(const SE3d& T_wc) const;
@@ -151,6 +167,10 @@ class System {
   int tracked_since_one_way_ = 0;
   int lost_ = 0, relocalised_ = 0;
   StageTimings timings_;
+  // From load_map.
+  bool localize_ = false;
+  std::vector<FrameRecord> loaded_records_;
+  std::vector<Eigen::MatrixXd> loaded_covariances_;  ///< the saved code covariances (an unchanged map's)
 };
 
 }  // namespace df
