@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <limits>
 
 #include "core/error.h"
@@ -27,6 +28,14 @@ std::uint64_t fnv1a64(std::string_view bytes) {
     h *= 1099511628211ull;  // the 64-bit FNV prime
   }
   return h;
+}
+
+/// Floats are copied in blocks where the machine is little-endian (as the file), else one by one.
+bool host_is_little_endian() {
+  const std::uint32_t one = 1;
+  unsigned char first;
+  std::memcpy(&first, &one, 1);
+  return first == 1;
 }
 
 void append_le(std::string& out, std::uint64_t v, int bytes) {
@@ -60,6 +69,10 @@ class Writer {
     out_ += s;
   }
   void floats(const float* p, std::size_t n) {
+    if (host_is_little_endian()) {
+      out_.append(reinterpret_cast<const char*>(p), n * sizeof(float));
+      return;
+    }
     for (std::size_t i = 0; i < n; ++i) f32(p[i]);
   }
   void image(const ImageF& im) {
@@ -151,6 +164,11 @@ class Reader {
   }
   void floats(float* p, std::size_t n, const char* what) {
     need(n * 4, what);
+    if (host_is_little_endian()) {
+      std::memcpy(p, in_.data() + pos_, n * sizeof(float));
+      pos_ += n * sizeof(float);
+      return;
+    }
     for (std::size_t i = 0; i < n; ++i) p[i] = f32(what);
   }
   /// An image of width × height floats; `w`, `h` ≥ 0 are what it must be (−1: any).
@@ -483,7 +501,17 @@ void save_map_file(const std::filesystem::path& path, const MapState& map, Overw
   write_file_atomic(path, encode_map(map), overwrite);
 }
 
-MapState load_map_file(const std::filesystem::path& path) { return decode_map(read_file(path), path.string()); }
+MapState load_map_file(const std::filesystem::path& path) {
+  // One read of the known size (io's read_file grows a string stream, several copies of a map).
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return decode_map(read_file(path), path.string());  // its errors
+  std::ifstream in(path, std::ios::binary);
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!in || ec) throw InputError(path.string(), "cannot open the map file");
+  std::string bytes(size, '\0');
+  if (!in.read(bytes.data(), std::streamsize(size))) throw InputError(path.string(), "cannot read the map file");
+  return decode_map(bytes, path.string());
+}
 
 std::uint64_t model_folder_hash(const std::string& folder) {
   const std::filesystem::path root(folder);

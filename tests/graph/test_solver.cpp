@@ -240,6 +240,20 @@ TEST(IncrementalSolver, RejectsBadInput) {
   EXPECT_THROW(IncrementalSolver{bad}, UsageError);
 }
 
+TEST(IncrementalSolver, InsertKeepsTheGivenValuesAndThenOptimisesAsUpdate) {
+  const LinearProblem p = make_linear_problem(8, 5);
+  Values start;
+  for (Key k : p.keys) start.insert(k, Eigen::VectorXd(Eigen::VectorXd::Constant(k.index() % 2 ? 5 : 3, 0.25)));
+  IncrementalSolver s;
+  const UpdateStats in = s.insert(p.factors, start);
+  EXPECT_EQ(in.iterations, 0);
+  EXPECT_EQ(in.new_factor_ids.size(), p.factors.size());
+  for (Key k : p.keys) EXPECT_EQ(s.vector(k), std::get<Eigen::VectorXd>(start.at(k)));  // untouched, bit for bit
+  EXPECT_THROW(s.insert({}, start), std::invalid_argument);  // the variables exist
+  s.optimize(20);
+  EXPECT_LT((stacked(s, p.keys) - p.optimum).cwiseAbs().maxCoeff(), 1e-6);
+}
+
 TEST(IncrementalSolver, DampingStepsWithAFreeGauge) {
   // Without a prior the pose graph's gauge is free and H singular; Levenberg–Marquardt's damping
   // still takes steps that lower the error.
