@@ -164,6 +164,7 @@ void print_run_result(const RunResult& r, std::FILE* out) {
                    e["depth_pc110"].get<double>(), e["depth_keyframes"].get<int>());
     std::fprintf(out, "\n");
   }
+  if (s.contains("map_saved")) std::fprintf(out, "map saved to %s\n", s["map_saved"].get<std::string>().c_str());
   std::fprintf(out, "outputs in %s\n", r.out.c_str());
 }
 

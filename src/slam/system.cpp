@@ -441,7 +441,11 @@ void System::load_map(const MapState& map, bool localize) {
     kfs.push_back(kf);
     loaded_covariances_.push_back(s.code_covariance);
   }
-  mapper_.restore(kfs, map);
+  {
+    // The mapping thread (realtime mode) reads the mapper's state under this lock before it sleeps.
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    mapper_.restore(kfs, map);
+  }
   {
     std::lock_guard<std::mutex> lock(keyframes_mutex_);
     keyframes_ = kfs;

@@ -254,10 +254,10 @@ struct SystemRun {
 };
 
 SystemRun run_on(const std::string& folder, const SystemConfig& c, const MapState* map = nullptr, bool localize = false,
-           int first = 0, int frames = 0) {
+           int first = 0, int frames = 0, RunMode mode = RunMode::kOffline) {
   SystemRun r;
   r.seq = open_sequence(folder, IoOptions());
-  r.system = std::make_unique<System>(c, test::shipped_network(), RunMode::kOffline);
+  r.system = std::make_unique<System>(c, test::shipped_network(), mode);
   if (map) r.system->load_map(*map, localize);
   r.pipeline = std::make_unique<FramePipeline>(r.seq->calibration().colour, r.system->camera(), r.system->frame_levels());
   RunSettings s;
@@ -383,6 +383,14 @@ TEST_F(MapReload, MappingContinuesFromALoadedMap) {
   EXPECT_GE(again.priors.size(), m.priors.size());
   // The map stays where it was: keyframe 0 is held by the gauge prior.
   EXPECT_LT((again.keyframes[0].T_wk.translation() - m.keyframes[0].T_wk.translation()).norm(), 0.01);
+}
+
+TEST_F(MapReload, AMappingThreadTakesOverALoadedMap) {
+  const MapState m = load();
+  SystemRun c = run_on(*seq_, test::test_config(), &m, /*localize=*/false, 12, 12, RunMode::kRealtime);
+  EXPECT_FALSE(c.system->mapper_stats().failed);
+  EXPECT_EQ(c.system->trajectory().size(), 12u);
+  EXPECT_EQ(c.system->export_map().records.size(), m.records.size() + 12);
 }
 
 TEST_F(MapReload, AMapOfAnotherCameraOrFactorSetIsRefused) {
