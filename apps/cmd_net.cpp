@@ -15,14 +15,13 @@
 #include "core/error.h"
 #include "core/image_ops.h"
 #include "core/rectifier.h"
-#include "eval/depth_metrics.h"
 #include "io/atomic_file.h"
 #include "io/atomic_folder.h"
 #include "io/calibration_file.h"
 #include "io/image_file.h"
 #include "io/open_sequence.h"
-#include "net/code_fit.h"
 #include "net/depth_net.h"
+#include "net/net_eval.h"
 #include "net/trainer.h"
 
 namespace df::app {
@@ -148,23 +147,18 @@ void eval_command(Context& ctx, const std::vector<std::string>& datasets, const 
   for (const auto& d : datasets)
     for (const auto& e : net::expand_dataset_paths(d)) sets.push_back(e);
   const std::vector<net::TrainingFrame> frames = net::load_training_frames(sets, c, ctx.config.io, max_frames);
-  double a_abs = 0, a_pc = 0, b_abs = 0, b_pc = 0;
-  int n = 0;
-  for (const auto& f : frames) {
-    const net::Prediction p = dn.predict(f.gray);
-    ImageF gt(f.proximity.width(), f.proximity.height(), 0.f);
-    for (std::size_t k = 0; k < gt.size(); ++k) gt.data()[k] = static_cast<float>(c.to_depth(f.proximity.data()[k]));
-    const DepthMetrics ma = compute_depth_metrics(gt, dn.to_depth(p.decode(p.code, 0)), ctx.config.eval);
-    const DepthMetrics mb =
-        compute_depth_metrics(gt, dn.to_depth(p.decode(net::fit_code(p, f.proximity, 0, lambda), 0)), ctx.config.eval);
-    if (ma.pixels == 0 || mb.pixels == 0) continue;
-    a_abs += ma.absrel; a_pc += ma.pc110; b_abs += mb.absrel; b_pc += mb.pc110;
-    ++n;
-  }
-  if (n == 0) throw InputError(datasets.front(), "no frame with depth to evaluate");
-  std::printf("frames %d (scale alignment: %s)\n", n, ctx.config.eval.depth_scale_alignment.c_str());
-  std::printf("(a) single-image prediction: absrel %.4f  pc110 %.4f\n", a_abs / n, a_pc / n);
-  std::printf("(b) best code for the true depth (lambda %g): absrel %.4f  pc110 %.4f\n", lambda, b_abs / n, b_pc / n);
+  net::NetEvalOptions eo;
+  eo.lambda = lambda;
+  const net::NetEvalResult r = net::evaluate_net(dn, frames, ctx.config.eval, eo);
+  if (r.frames == 0) throw InputError(datasets.front(), "no frame with depth to evaluate");
+  std::printf("frames %d (metric scale alignment: %s)\n", r.frames, ctx.config.eval.depth_scale_alignment.c_str());
+  std::printf("(a) single-image prediction: absrel %.4f  pc110 %.4f | median-scaled: absrel %.4f  pc110 %.4f  "
+              "(mean median scale %.3f)\n",
+              r.prediction.absrel, r.prediction.pc110, r.prediction_median.absrel, r.prediction_median.pc110,
+              r.prediction_median.scale);
+  std::printf("(b) best code for the true depth (lambda %g): absrel %.4f  pc110 %.4f | median-scaled: absrel %.4f  "
+              "pc110 %.4f  (mean median scale %.3f)\n",
+              lambda, r.code.absrel, r.code.pc110, r.code_median.absrel, r.code_median.pc110, r.code_median.scale);
 }
 
 }  // namespace
@@ -173,7 +167,7 @@ void register_net_commands(CLI::App& root, Context& ctx) {
   {
     auto* cmd = root.add_subcommand("train", "Train the depth-code network on datasets with depth");
     struct Args {
-      std::vector<std::string> data, val;
+      std::vector<std::string> data, val, eval;
       std::string out;
       int iterations = -1, seed = -1, batch = -1, max_frames = -1;
       bool force = false;
@@ -181,6 +175,8 @@ void register_net_commands(CLI::App& root, Context& ctx) {
     auto a = std::make_shared<Args>();
     cmd->add_option("DATA", a->data, "datasets (or folders of datasets, e.g. dfslam synth training output)")->required();
     cmd->add_option("--val", a->val, "held-out datasets (default: every 20th scene of DATA)");
+    cmd->add_option("--eval", a->eval,
+                    "real datasets with depth scored at every validation (net eval's metrics; best weights kept in OUT/best)");
     cmd->add_option("--out", a->out, "model folder (config.json, weights.pt, checkpoint.pt, training_log.txt)")->required();
     // Explicit bounds: CLI::PositiveNumber would print the largest double as the upper bound.
     cmd->add_option("--iterations", a->iterations, "optimiser steps (default train.iterations)")
@@ -229,7 +225,7 @@ void register_net_commands(CLI::App& root, Context& ctx) {
         if (!parent.empty() && !fs::is_directory(parent))
           throw InputError(a->out, "cannot create its parent folder: " + ec.message());
       }
-      const net::TrainStats s = net::train(a->data, a->val, out, c, o, ctx.config.io);
+      const net::TrainStats s = net::train(a->data, a->val, out, c, o, ctx.config.io, a->eval);
       if (fresh) fresh->commit();
       std::printf("iteration %d: loss %.5f recon_l1 %.5f pred_l1 %.5f kl %.3f\n", s.iteration, s.loss, s.recon_l1,
                   s.pred_l1, s.kl);

@@ -36,36 +36,50 @@ SequenceSpec spec_of(int width, int height) {
   return s;
 }
 
-Fixture& fixture() {
-  static Fixture* f = [] {
+/// The office scene of seed 7; `furniture`: with Debian's sweethome3d-furniture models (the
+/// procedural scene when the package is absent).
+Fixture& fixture(bool furniture = false) {
+  static Fixture* f[2] = {nullptr, nullptr};
+  if (!f[furniture]) {
     auto* x = new Fixture;
+    if (furniture) x->options.scene.furniture_folder = "auto";
     x->renderer = std::make_unique<SceneRenderer>(build_scene(SceneFamily::kOffice, 7, x->options.scene), x->options);
-    return x;
-  }();
-  return *f;
+    f[furniture] = x;
+  }
+  return *f[furniture];
 }
 
-const SequenceRenderSetup& setup(int width, int height) {
-  static std::unique_ptr<SequenceRenderSetup> small, large;
-  auto& s = width <= 256 ? small : large;
-  if (!s) s = std::make_unique<SequenceRenderSetup>(setup_sequence(*fixture().renderer, spec_of(width, height), fixture().options));
-  return *s;
+const SequenceRenderSetup& setup(int width, int height, bool furniture = false) {
+  static std::unique_ptr<SequenceRenderSetup> s[2][2];
+  auto& p = s[furniture][width <= 256 ? 0 : 1];
+  if (!p)
+    p = std::make_unique<SequenceRenderSetup>(
+        setup_sequence(*fixture(furniture).renderer, spec_of(width, height), fixture(furniture).options));
+  return *p;
 }
 
 void BM_RenderFrame(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
-  const SequenceRenderSetup& s = setup(w, h);
+  const bool furniture = state.range(2) != 0;
+  const SequenceRenderSetup& s = setup(w, h, furniture);
   ImageRgb8 colour;
   ImageF depth;
   int i = 0;
+  state.SetLabel(furniture ? "real furniture (if installed)" : "procedural");
   for (auto _ : state) {
-    render_frame(*fixture().renderer, s, fixture().options, i, kThreads, &colour, &depth);
+    render_frame(*fixture(furniture).renderer, s, fixture(furniture).options, i, kThreads, &colour, &depth);
     benchmark::DoNotOptimize(colour.data());
     i = (i + 1) % static_cast<int>(s.trajectory.poses.size());
   }
   state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RenderFrame)->Args({256, 192})->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderFrame)
+    ->Args({256, 192, 0})
+    ->Args({640, 480, 0})
+    ->Args({256, 192, 1})
+    ->Args({640, 480, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_RenderRadiance(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
@@ -96,13 +110,14 @@ BENCHMARK(BM_EncodeFrame)->Args({256, 192})->Args({640, 480})->Unit(benchmark::k
 void BM_PrepareScene(benchmark::State& state) {
   SynthOptions o;
   o.scene.texture_size = static_cast<int>(state.range(0));
+  if (state.range(1)) o.scene.furniture_folder = "auto";
   const Scene scene = build_scene(SceneFamily::kOffice, 7, o.scene);
   for (auto _ : state) {
     SceneRenderer r(scene, o);
     benchmark::DoNotOptimize(r.lightmap_texels());
   }
 }
-BENCHMARK(BM_PrepareScene)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_PrepareScene)->Args({512, 0})->Args({1024, 0})->Args({512, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 }  // namespace
 }  // namespace df::synth

@@ -17,6 +17,10 @@ packages=(
   libopencv-dev            # images, remap, features (BRISK), video
   libtorch-dev             # the depth network (src/net)
   libembree-dev            # ray casting for the synthetic generator (src/synth)
+  libtinyobjloader-dev     # OBJ/MTL furniture models (src/synth/furniture_catalog.h)
+  libminizip-dev           # reads Sweet Home 3D's .sh3f zip catalogues (src/synth/zip_archive.h)
+  sweethome3d-furniture    # ~800 textured furniture models (CC-0 / CC-BY data, used when installed)
+  python3-matplotlib       # scripts/plot_training.py: the learning curve of long trainings
   libsuitesparse-dev       # sparse Cholesky for the back end (src/graph)
   libceres-dev             # independent reference solver in the back end's tests
   libyaml-cpp-dev          # configuration and calibration files

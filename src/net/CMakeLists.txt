@@ -1,8 +1,8 @@
 find_package(Torch REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 dfslam_module(net
-  SOURCES net_config.cpp code_fit.cpp training_data.cpp feature_net.cpp depth_decoder.cpp convex_upsample.cpp code_encoders.cpp depth_code_model.cpp losses.cpp trainer.cpp depth_net.cpp
-  PUBLIC_DEPS df::core df::io
+  SOURCES net_config.cpp code_fit.cpp training_data.cpp feature_net.cpp depth_decoder.cpp convex_upsample.cpp code_encoders.cpp depth_code_model.cpp losses.cpp trainer.cpp depth_net.cpp net_eval.cpp
+  PUBLIC_DEPS df::core df::io df::eval
   PRIVATE_DEPS ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 # libtorch's CMake config adds -D_GLIBCXX_USE_CXX11_ABI etc. through the torch target; keep them private.
 # The shipped weights are found in the source tree's models/ folder.

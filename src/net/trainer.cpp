@@ -10,6 +10,9 @@
 #include "core/error.h"
 #include "net/depth_net_impl.h"
 #include "net/losses.h"
+#include "net/net_eval.h"
+#include "eval/eval_options.h"
+#include <functional>
 
 namespace df::net {
 namespace fs = std::filesystem;
@@ -20,13 +23,17 @@ struct Batch {
   torch::Tensor gray, proximity, mask;
 };
 
-Batch make_batch(const std::vector<TrainingFrame>& frames, const std::vector<std::size_t>& idx,
-                 const TrainOptions& o, std::mt19937_64* rng, torch::Device dev) {
+using FrameGetter = std::function<TrainingFrame(std::size_t)>;
+
+Batch make_batch(const FrameGetter& frames, const std::vector<std::size_t>& idx, const TrainOptions& o,
+                 std::mt19937_64* rng, torch::Device dev) {
   const int n = static_cast<int>(idx.size());
-  const int h = frames[idx[0]].gray.height(), w = frames[idx[0]].gray.width();
+  std::vector<TrainingFrame> loaded;
+  for (std::size_t i : idx) loaded.push_back(frames(i));
+  const int h = loaded[0].gray.height(), w = loaded[0].gray.width();
   torch::Tensor g = torch::empty({n, 1, h, w}), p = torch::empty({n, 1, h, w});
   for (int b = 0; b < n; ++b) {
-    const TrainingFrame f = rng ? augment(frames[idx[b]], o.augment, *rng) : frames[idx[b]];
+    const TrainingFrame f = rng ? augment(loaded[static_cast<std::size_t>(b)], o.augment, *rng) : loaded[static_cast<std::size_t>(b)];
     std::memcpy(g[b].data_ptr<float>(), f.gray.data(), sizeof(float) * f.gray.size());
     std::memcpy(p[b].data_ptr<float>(), f.proximity.data(), sizeof(float) * f.proximity.size());
   }
@@ -78,7 +85,8 @@ TrainStats validate(DepthCodeModel& m, const std::vector<TrainingFrame>& val, co
   for (std::size_t start = 0; start < val.size(); start += o.batch_size) {
     std::vector<std::size_t> idx;
     for (std::size_t k = start; k < std::min(val.size(), start + o.batch_size); ++k) idx.push_back(k);
-    const Losses l = compute_losses(m, make_batch(val, idx, o, nullptr, dev), kl_beta(o, it), prediction_weight(o, it), 0.0);
+    const FrameGetter get = [&val](std::size_t i) { return val[i]; };
+    const Losses l = compute_losses(m, make_batch(get, idx, o, nullptr, dev), kl_beta(o, it), prediction_weight(o, it), 0.0);
     s.loss += l.total.item<double>();
     s.recon_l1 += l.recon_l1.item<double>();
     s.pred_l1 += l.pred_l1.item<double>();
@@ -99,9 +107,15 @@ std::string format_stats(const char* what, const TrainStats& s) {
 
 }  // namespace
 
-TrainStats train_on_frames(std::vector<TrainingFrame> train_frames, std::vector<TrainingFrame> val_frames,
-                           const std::string& out_dir, const NetConfig& config, const TrainOptions& o) {
-  if (train_frames.empty()) throw InputError("no training frames with depth");
+
+namespace {
+/// The training loop over `n` frames read through `train_frames`; `eval_frames` (real frames,
+/// may be empty) are scored with evaluate_net (net_eval.h) at every validation, and the weights
+/// with the best prediction on them are kept in out_dir/best.
+TrainStats train_loop(std::size_t n, const FrameGetter& train_frames, const std::vector<TrainingFrame>& val_frames,
+                      const std::vector<TrainingFrame>& eval_frames, const std::string& out_dir, const NetConfig& config,
+                      const TrainOptions& o) {
+  if (n == 0) throw InputError("no training frames with depth");
   config.validate("network config");
   fs::create_directories(out_dir);
   torch::set_num_threads(std::max(1, o.threads));
@@ -130,13 +144,13 @@ TrainStats train_on_frames(std::vector<TrainingFrame> train_frames, std::vector<
     log << "resumed at iteration " << it << "\n";
   }
   save_net_config(config, out_dir + "/config.json");
-  log << "train frames " << train_frames.size() << ", validation frames " << val_frames.size() << ", batch "
+  log << "train frames " << n << ", validation frames " << val_frames.size() << ", real evaluation frames "
+      << eval_frames.size() << ", batch "
       << o.batch_size << ", lr " << o.learning_rate << ", kl_weight " << o.kl_weight << " (warm-up " << o.kl_warmup
       << "), device " << (dev.is_cuda() ? "cuda" : "cpu") << "\n";
 
   // Seeded data order: epoch e's permutation depends only on (seed, e), so a resumed run sees the
   // same batches as an uninterrupted one.
-  const std::size_t n = train_frames.size();
   const std::size_t bs = static_cast<std::size_t>(std::max(1, o.batch_size));
   // The permutation is drawn once per epoch (not once per sample) and reused until the epoch ends.
   std::size_t perm_epoch = static_cast<std::size_t>(-1);
@@ -169,6 +183,38 @@ TrainStats train_on_frames(std::vector<TrainingFrame> train_frames, std::vector<
     model->to(torch::kCPU);
     save_weights(model, out_dir + "/weights.pt");
     model->to(dev);
+  };
+
+  // Scores of the saved weights on the real frames; the best prediction's weights go to best/.
+  double best_score = 1e30;
+  {
+    std::ifstream bf(out_dir + "/best/score.txt");
+    if (bf) bf >> best_score;
+  }
+  auto evaluate_real = [&](int at) {
+    NetOptions no;
+    no.threads = std::max(1, o.threads);
+    const DepthNet dn = DepthNet::load(out_dir, no);
+    const NetEvalResult r = evaluate_net(dn, eval_frames, EvalOptions{});
+    torch::set_num_threads(std::max(1, o.threads));
+    char buf[300];
+    std::snprintf(buf, sizeof buf,
+                  "real it %d frames %d pred_absrel %.4f pred_pc110 %.4f median_absrel %.4f median_pc110 %.4f "
+                  "median_scale %.3f code_absrel %.4f",
+                  at, r.frames, r.prediction.absrel, r.prediction.pc110, r.prediction_median.absrel,
+                  r.prediction_median.pc110, r.prediction_median.scale, r.code.absrel);
+    log << buf << "\n" << std::flush;
+    if (!o.quiet) std::fprintf(stderr, "%s\n", buf);
+    const double score = r.prediction.absrel + r.prediction_median.absrel;
+    if (r.frames > 0 && score < best_score) {
+      best_score = score;
+      const std::string best = out_dir + "/best";
+      fs::create_directories(best);
+      fs::copy_file(out_dir + "/weights.pt", best + "/weights.pt.tmp", fs::copy_options::overwrite_existing);
+      fs::rename(best + "/weights.pt.tmp", best + "/weights.pt");
+      save_net_config(config, best + "/config.json");
+      std::ofstream(best + "/score.txt") << score << "\n" << buf << "\n";
+    }
   };
 
   model->train();
@@ -216,11 +262,22 @@ TrainStats train_on_frames(std::vector<TrainingFrame> train_frames, std::vector<
       if (!o.quiet) std::fprintf(stderr, "\n%s\n", format_stats("validation", v).c_str());
       last = v;
     }
-    if (it % std::max(1, o.checkpoint_every) == 0 || it == o.iterations) save_checkpoint();
+    const bool validated = o.validate_every > 0 && (it % o.validate_every == 0 || it == o.iterations);
+    if (it % std::max(1, o.checkpoint_every) == 0 || it == o.iterations || (validated && !eval_frames.empty()))
+      save_checkpoint();
+    if (validated && !eval_frames.empty()) evaluate_real(it);
   }
   if (!o.quiet) std::fprintf(stderr, "\n");
   if (it == start_it) save_checkpoint();
   return last;
+}
+
+}  // namespace
+
+TrainStats train_on_frames(std::vector<TrainingFrame> train_frames, std::vector<TrainingFrame> val_frames,
+                           const std::string& out_dir, const NetConfig& config, const TrainOptions& o) {
+  const FrameGetter get = [&train_frames](std::size_t i) { return train_frames[i]; };
+  return train_loop(train_frames.size(), get, val_frames, {}, out_dir, config, o);
 }
 
 int checkpoint_iteration(const std::string& out_dir) {
@@ -238,26 +295,42 @@ int checkpoint_iteration(const std::string& out_dir) {
 }
 
 TrainStats train(const std::vector<std::string>& train_paths, const std::vector<std::string>& val_paths,
-                 const std::string& out_dir, NetConfig config, const TrainOptions& o, const IoOptions& io) {
-  std::vector<std::string> train_sets, val_sets;
+                 const std::string& out_dir, NetConfig config, const TrainOptions& o, const IoOptions& io,
+                 const std::vector<std::string>& eval_paths) {
+  std::vector<std::string> train_sets, val_sets, eval_sets;
   for (const auto& p : train_paths)
     for (const auto& e : expand_dataset_paths(p)) train_sets.push_back(e);
   for (const auto& p : val_paths)
     for (const auto& e : expand_dataset_paths(p)) val_sets.push_back(e);
+  for (const auto& p : eval_paths)
+    for (const auto& e : expand_dataset_paths(p)) eval_sets.push_back(e);
   // A resumed run must rectify onto the intrinsics it started with.
   if (fs::exists(out_dir + "/config.json")) config = load_net_config(out_dir + "/config.json");
-  std::vector<TrainingFrame> train_frames = load_training_frames(train_sets, config, io, o.max_frames_per_dataset);
-  std::vector<TrainingFrame> val_frames;
-  if (!val_sets.empty()) {
-    val_frames = load_training_frames(val_sets, config, io, o.max_frames_per_dataset, 1000000);
-  } else {
+  // Indexed first, read from disk per batch when too many to hold in memory.
+  FrameIndex index(train_sets, config, io, o.max_frames_per_dataset);
+  std::vector<TrainingFrame> val_frames, eval_frames;
+  if (!val_sets.empty()) val_frames = load_training_frames(val_sets, config, io, o.max_frames_per_dataset, 1000000);
+  if (!eval_sets.empty()) {
+    NetConfig c = config;
+    eval_frames = load_training_frames(eval_sets, c, io, 0, 2000000);
+  }
+  if (val_sets.empty()) {
     // Hold out whole scenes (every k-th dataset), never frames of a scene seen in training.
     const int k = std::max(2, static_cast<int>(1.0 / std::max(1e-6, o.validation_fraction)));
-    std::vector<TrainingFrame> keep;
-    for (auto& f : train_frames) (f.scene % k == k - 1 ? val_frames : keep).push_back(std::move(f));
-    train_frames = std::move(keep);
+    const FrameIndex held = index.subset([&](std::size_t i) { return index.scene(static_cast<std::size_t>(i)) % k == k - 1; });
+    index = index.subset([&](std::size_t i) { return index.scene(i) % k != k - 1; });
+    for (std::size_t i = 0; i < held.size() && static_cast<int>(i) < o.max_validation_frames; ++i)
+      val_frames.push_back(held.load(i * std::max<std::size_t>(1, held.size() / std::max(1, o.max_validation_frames))));
   }
-  return train_on_frames(std::move(train_frames), std::move(val_frames), out_dir, config, o);
+  if (static_cast<int>(index.size()) <= o.in_memory_frames) {
+    std::vector<TrainingFrame> frames;
+    frames.reserve(index.size());
+    for (std::size_t i = 0; i < index.size(); ++i) frames.push_back(index.load(i));
+    const FrameGetter get = [&frames](std::size_t i) { return frames[i]; };
+    return train_loop(frames.size(), get, val_frames, eval_frames, out_dir, config, o);
+  }
+  const FrameGetter get = [&index](std::size_t i) { return index.load(i); };
+  return train_loop(index.size(), get, val_frames, eval_frames, out_dir, config, o);
 }
 
 }  // namespace df::net

@@ -38,6 +38,11 @@ struct TrainOptions {
   int validate_every = 250;        ///< iterations between validations on the held-out scenes
   int checkpoint_every = 100;      ///< iterations between checkpoints
   int max_frames_per_dataset = 0;  ///< ≤ 0: all frames with depth
+  /// Training sets with more frames than this are read from disk for every batch instead of
+  /// being held in memory (384 kB per 256×192 frame).
+  int in_memory_frames = 20000;
+  /// Held-out frames used for validation when they are split off the training set (no --val).
+  int max_validation_frames = 400;
   double validation_fraction = 0.05;  ///< share of scenes held out when no validation set is given
   int seed = 0;
   int threads = 2;                 ///< torch threads (CPU)
@@ -57,6 +62,8 @@ struct TrainOptions {
     v.field("validate_every", validate_every, "iterations between validations", Range::at_least(1));
     v.field("checkpoint_every", checkpoint_every, "iterations between checkpoints", Range::at_least(1));
     v.field("max_frames_per_dataset", max_frames_per_dataset, "frames used per dataset, <= 0: all");
+    v.field("in_memory_frames", in_memory_frames, "larger training sets are read from disk per batch", Range::at_least(0));
+    v.field("max_validation_frames", max_validation_frames, "held-out frames validated on when split off the training set", Range::at_least(1));
     v.field("validation_fraction", validation_fraction, "share of scenes held out without a validation set", Range{0, 1, false, true});
     v.field("seed", seed, "seed of initialisation, data order and augmentation", Range::at_least(0));
     v.field("threads", threads, "torch threads", Range::threads());
@@ -76,8 +83,12 @@ int checkpoint_iteration(const std::string& out_dir);
 
 /// Trains into `out_dir` (config.json, weights.pt, checkpoint.pt, training_log.txt); resumes from
 /// out_dir/checkpoint.pt when it exists. Returns the last validation (or training) stats.
+/// `eval_paths` (real datasets with depth, e.g. the TUM clip) are scored at every validation with
+/// `dfslam net eval`'s metrics (training_log.txt lines "real it ..."), and the weights with the
+/// best prediction there (metric + median-scaled absrel) are copied to out_dir/best/.
 TrainStats train(const std::vector<std::string>& train_paths, const std::vector<std::string>& val_paths,
-                 const std::string& out_dir, NetConfig config, const TrainOptions& options, const IoOptions& io);
+                 const std::string& out_dir, NetConfig config, const TrainOptions& options, const IoOptions& io,
+                 const std::vector<std::string>& eval_paths = {});
 
 /// The same on frames already loaded (tests).
 TrainStats train_on_frames(std::vector<TrainingFrame> train_frames, std::vector<TrainingFrame> val_frames,

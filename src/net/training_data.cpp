@@ -66,6 +66,40 @@ std::vector<TrainingFrame> load_training_frames(const std::vector<std::string>& 
   return frames;
 }
 
+FrameIndex::FrameIndex(const std::vector<std::string>& datasets, NetConfig& config, const IoOptions& io,
+                       int max_frames_per_dataset, int first_scene)
+    : datasets_(datasets), io_(io), first_scene_(first_scene) {
+  for (std::size_t d = 0; d < datasets.size(); ++d) {
+    auto seq = open_sequence(datasets[d], io);
+    if (config.fx <= 0) {
+      const PinholeCamera t = fit_target_camera(seq->calibration().colour, config.width, config.height);
+      config.fx = t.fx; config.fy = t.fy; config.cx = t.cx; config.cy = t.cy;
+    }
+    int taken = 0;
+    for (std::size_t i = 0; i < seq->size(); ++i) {
+      if (!seq->info(i).has_depth()) continue;
+      if (max_frames_per_dataset > 0 && taken >= max_frames_per_dataset) break;
+      entries_.push_back({static_cast<int>(d), i});
+      ++taken;
+    }
+  }
+  config_ = config;
+}
+
+TrainingFrame FrameIndex::load(std::size_t i) const {
+  const Entry& e = entries_.at(i);
+  auto seq = open_sequence(datasets_[static_cast<std::size_t>(e.dataset)], io_);
+  const Calibration& calib = seq->calibration();
+  const Rectifier rect(calib.colour, config_.camera(0));
+  const Rectifier rect_depth(calib.depth_camera(), config_.camera(0));
+  Frame f = seq->load(e.frame);
+  TrainingFrame t;
+  t.gray = rect.rectify(to_gray_float(f.colour));
+  t.proximity = depth_to_proximity(config_, rect_depth.rectify_depth(*f.depth));
+  t.scene = e.dataset + first_scene_;
+  return t;
+}
+
 TrainingFrame augment(const TrainingFrame& in, const AugmentOptions& o, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
   std::normal_distribution<float> noise(0.f, static_cast<float>(o.noise));

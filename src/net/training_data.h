@@ -48,6 +48,40 @@ std::vector<TrainingFrame> load_training_frames(const std::vector<std::string>& 
                                                 const IoOptions& io, int max_frames_per_dataset = 0,
                                                 int first_scene = 0);
 
+/// The frames with depth of many datasets, indexed once and read from disk (and rectified) each
+/// time one is asked for: for training sets too large to hold in memory (a 256×192 frame takes
+/// 384 kB as floats; 50,000 of them would not fit). Holds no open file; load() may run on any
+/// thread.
+class FrameIndex {
+ public:
+  /// As load_training_frames: sets the config's intrinsics from the first dataset when unset.
+  FrameIndex(const std::vector<std::string>& datasets, NetConfig& config, const IoOptions& io,
+             int max_frames_per_dataset = 0, int first_scene = 0);
+  std::size_t size() const { return entries_.size(); }
+  int scene(std::size_t i) const { return entries_[i].dataset + first_scene_; }
+  TrainingFrame load(std::size_t i) const;
+  /// Only the entries whose index `keep` accepts (e.g. a held-out split by scene).
+  template <class Pred>
+  FrameIndex subset(Pred keep) const {
+    FrameIndex out = *this;
+    out.entries_.clear();
+    for (std::size_t i = 0; i < entries_.size(); ++i)
+      if (keep(i)) out.entries_.push_back(entries_[i]);
+    return out;
+  }
+
+ private:
+  struct Entry {
+    int dataset = 0;
+    std::size_t frame = 0;
+  };
+  std::vector<std::string> datasets_;
+  std::vector<Entry> entries_;
+  NetConfig config_;
+  IoOptions io_;
+  int first_scene_ = 0;
+};
+
 /// A randomly augmented copy (deterministic for the generator's state).
 TrainingFrame augment(const TrainingFrame& frame, const AugmentOptions& options, std::mt19937_64& rng);
 

@@ -6,3 +6,17 @@ dfslam_module(synth
   SOURCES ${synth_sources}
   PUBLIC_DEPS df::core df::io
   PRIVATE_DEPS embree opencv_core opencv_imgproc Threads::Threads)
+# Real furniture (furniture_catalog.h): Debian's tinyobjloader (OBJ/MTL) and minizip (.sh3f zip
+# catalogues). Optional: without them the catalogue is empty and scenes keep procedural furniture.
+find_package(tinyobjloader QUIET)
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(MINIZIP QUIET IMPORTED_TARGET minizip)
+endif()
+if(tinyobjloader_FOUND AND MINIZIP_FOUND)
+  target_link_libraries(df_synth PRIVATE tinyobjloader::tinyobjloader PkgConfig::MINIZIP)
+  target_compile_definitions(df_synth PRIVATE DFSLAM_HAVE_FURNITURE=1)
+  message(STATUS "synth: real furniture support (tinyobjloader, minizip)")
+else()
+  message(STATUS "synth: no tinyobjloader/minizip: procedural furniture only")
+endif()

@@ -72,6 +72,8 @@ void build_living_room(SceneBuilder& b) {
       spots.take(w, at, 1.1, true, false);
     }
   }
+  // With real furniture, some living rooms are bed-sitting rooms (add_bed draws nothing without).
+  add_bed(b, room, spots, (sofa_wall + 1) % 4) || add_bed(b, room, spots, (sofa_wall + 3) % 4);
   {
     const int w = rng.chance(0.5) ? (sofa_wall + 1) % 4 : (sofa_wall + 3) % 4;
     const double width = rng.uniform(0.8, 1.8);

@@ -109,6 +109,17 @@ int add_picture(SceneBuilder& b, const RoomFrame& room, int wall, double s, doub
 
 Surface add_table(SceneBuilder& b, const V2d& c, double yaw, const V3d& size, int top_material, int leg_material,
                   bool panel_legs) {
+  {
+    const V3d lo(size.x() * 0.6, size.y() * 0.6, size.z() - 0.15), hi(size.x() * 1.1, size.y() * 1.1, size.z() + 0.1);
+    int m = b.pick_model(panel_legs ? FurnitureKind::kDesk : FurnitureKind::kTable, hi, lo);
+    if (m < 0 && panel_legs) m = b.pick_model(FurnitureKind::kTable, hi, lo);
+    if (m >= 0 && b.place_model(m, V3d(c.x(), c.y(), 0), yaw_rotation(yaw))) {
+      const FurnitureModel& f = b.model(m);
+      b.occupy(footprint(c, f.size.x(), f.size.y(), yaw));
+      const double top = f.drop_on_top > 0.3 ? f.drop_on_top : f.size.z();
+      return {V3d(c.x(), c.y(), top), V2d(f.size.x() * 0.85, f.size.y() * 0.85), yaw};
+    }
+  }
   const double top_t = b.rng().uniform(0.025, 0.045), h = size.z();
   b.box(V3d(c.x(), c.y(), h - top_t / 2), V3d(size.x(), size.y(), top_t), yaw, top_material);
   const M3d R = yaw_rotation(yaw);
@@ -135,6 +146,11 @@ Surface add_table(SceneBuilder& b, const V2d& c, double yaw, const V3d& size, in
 }
 
 void add_chair(SceneBuilder& b, const V2d& c, double yaw, int seat_material, int frame_material) {
+  if (const int m = b.pick_model(FurnitureKind::kChair, V3d(0.62, 0.66, 1.25), V3d(0.3, 0.3, 0.6));
+      m >= 0 && b.place_model(m, V3d(c.x(), c.y(), 0), yaw_rotation(yaw))) {
+    b.occupy(footprint(c, 0.6, 0.6, yaw));
+    return;
+  }
   const M3d R = yaw_rotation(yaw);
   const double w = b.rng().uniform(0.42, 0.5), seat_h = b.rng().uniform(0.44, 0.5);
   const V3d base(c.x(), c.y(), 0);
@@ -159,6 +175,18 @@ void add_chair(SceneBuilder& b, const V2d& c, double yaw, int seat_material, int
 V3d add_bookcase(SceneBuilder& b, const RoomFrame& room, int wall, double s, double width, double height, int wood) {
   Rng& rng = b.rng();
   const M3d R = room.furniture_rotation(wall);
+  const bool along_wall_x = std::abs(room.tangent(wall).x()) > 0.5;
+  if (const int m = b.pick_model(FurnitureKind::kShelf, V3d(width * 1.1, 0.55, std::max(height + 0.2, 1.0)),
+                                 V3d(width * 0.45, 0.15, 0.7));
+      m >= 0) {
+    const FurnitureModel& f = b.model(m);
+    const double h = f.size.z(), d = f.size.y();
+    if (b.place_model(m, room.on_wall(wall, s, f.elevation, d / 2 + 0.01), R)) {
+      const V2d c = room.on_wall(wall, s, 0, d / 2).head<2>();
+      b.occupy(footprint(c, along_wall_x ? f.size.x() : d, along_wall_x ? d : f.size.x(), 0).grown(0.05));
+      return room.on_wall(wall, s, f.elevation + h / 2, d);
+    }
+  }
   const double depth = rng.uniform(0.28, 0.4), t = 0.02;
   auto at = [&](double along, double z, double out) { return room.on_wall(wall, s + along, z, out); };
   b.box(at(-width / 2 + t / 2, height / 2, depth / 2), V3d(t, depth, height), R, wood, false);
@@ -223,6 +251,18 @@ V3d add_bookcase(SceneBuilder& b, const RoomFrame& room, int wall, double s, dou
 Surface add_cabinet(SceneBuilder& b, const RoomFrame& room, int wall, double s, const V3d& size, int material) {
   Rng& rng = b.rng();
   const M3d R = room.furniture_rotation(wall);
+  if (const int m = b.pick_model(FurnitureKind::kCabinet, V3d(size.x() * 1.15, std::max(0.65, size.y() * 1.3), size.z() * 1.4),
+                                 V3d(size.x() * 0.5, 0.25, 0.35));
+      m >= 0) {
+    const FurnitureModel& f = b.model(m);
+    const double w = f.size.x(), d = f.size.y(), h = f.size.z();
+    if (b.place_model(m, room.on_wall(wall, s, 0, d / 2 + 0.01), R)) {
+      const V3d top = room.on_wall(wall, s, f.drop_on_top > 0.2 ? f.drop_on_top : h, d / 2 + 0.01);
+      const bool along_x = std::abs(room.tangent(wall).x()) > 0.5;
+      b.occupy(footprint(top.head<2>(), along_x ? w : d, along_x ? d : w, 0).grown(0.05));
+      return {top, V2d(w * 0.85, d * 0.8), std::atan2(-room.tangent(wall).y(), -room.tangent(wall).x())};
+    }
+  }
   const double w = size.x(), d = size.y(), h = size.z();
   b.box(room.on_wall(wall, s, h / 2 + 0.05, d / 2), V3d(w, d, h - 0.1), R, material, false);
   b.box(room.on_wall(wall, s, 0.025, d / 2 - 0.03), V3d(w - 0.04, d - 0.06, 0.05), R, b.flat(b.neutral(0.03, 0.1)), false);
@@ -253,6 +293,17 @@ Surface add_cabinet(SceneBuilder& b, const RoomFrame& room, int wall, double s, 
 void add_sofa(SceneBuilder& b, const RoomFrame& room, int wall, double s, double width, int fabric, int seats) {
   Rng& rng = b.rng();
   const M3d R = room.furniture_rotation(wall);
+  if (const int m = b.pick_model(seats <= 1 ? FurnitureKind::kArmchair : FurnitureKind::kSofa,
+                                 V3d(width * 1.1, 1.1, 1.2), V3d(width * 0.55, 0.5, 0.5));
+      m >= 0) {
+    const FurnitureModel& f = b.model(m);
+    if (b.place_model(m, room.on_wall(wall, s, 0, f.size.y() / 2 + 0.03), R)) {
+      const V2d c = room.on_wall(wall, s, 0, f.size.y() / 2 + 0.03).head<2>();
+      const bool along_x = std::abs(room.tangent(wall).x()) > 0.5;
+      b.occupy(footprint(c, along_x ? f.size.x() : f.size.y(), along_x ? f.size.y() : f.size.x(), 0).grown(0.05));
+      return;
+    }
+  }
   const double d = rng.uniform(0.8, 0.95), base_h = rng.uniform(0.22, 0.28), seat_h = 0.42, arm = 0.18;
   auto at = [&](double along, double z, double out) { return room.on_wall(wall, s + along, z, out + 0.03); };
   b.box(at(0, base_h / 2, d / 2), V3d(width, d, base_h), R, fabric, false);
@@ -280,8 +331,30 @@ void add_sofa(SceneBuilder& b, const RoomFrame& room, int wall, double s, double
   b.occupy(footprint(c, along_x ? width : d, along_x ? d : width, 0).grown(0.05));
 }
 
+bool add_bed(SceneBuilder& b, const RoomFrame& room, WallSpots& spots, int wall) {
+  const int m = b.pick_model(FurnitureKind::kBed, V3d(2.2, 2.4, 1.6), V3d(0.8, 1.6, 0.25));
+  if (m < 0) return false;
+  const FurnitureModel& f = b.model(m);
+  double at;
+  if (!spots.find(b.rng(), wall, f.size.x() + 0.2, true, false, &at)) return false;
+  const V3d base = room.on_wall(wall, at, 0, f.size.y() / 2 + 0.02);
+  const bool along_x = std::abs(room.tangent(wall).x()) > 0.5;
+  const FloorRect r = footprint(base.head<2>(), along_x ? f.size.x() : f.size.y(), along_x ? f.size.y() : f.size.x(), 0);
+  if (!b.is_free(r.grown(0.05))) return false;
+  if (!b.place_model(m, base, room.furniture_rotation(wall))) return false;
+  b.occupy(r.grown(0.05));
+  spots.take(wall, at, f.size.x() + 0.2, true, false);
+  b.target(base + V3d(0, 0, f.size.z() * 0.6), std::max(f.size.x(), f.size.y()) / 2, 2.0, 1, "bed");
+  return true;
+}
+
 void add_plant(SceneBuilder& b, const V2d& xy, double height) {
   Rng& rng = b.rng();
+  if (const int m = b.pick_model(FurnitureKind::kPlant, V3d(0.7, 0.7, height * 1.4), V3d(0.05, 0.05, height * 0.4));
+      m >= 0 && b.place_model(m, V3d(xy.x(), xy.y(), 0), yaw_rotation(rng.uniform(0, 2 * M_PI)))) {
+    b.occupy(FloorRect{xy.x() - 0.35, xy.y() - 0.35, xy.x() + 0.35, xy.y() + 0.35});
+    return;
+  }
   const double r = rng.uniform(0.1, 0.18), pot_h = std::min(height * 0.35, rng.uniform(0.2, 0.4));
   const int pot = rng.chance(0.5) ? b.surface(TextureKind::kConcrete, b.neutral(0.3, 0.6), b.neutral(0.2, 0.4), 0.002f)
                                   : b.flat(b.object_colour());
@@ -302,6 +375,14 @@ void add_plant(SceneBuilder& b, const V2d& xy, double height) {
 
 void add_floor_lamp(SceneBuilder& b, const V2d& xy, double height) {
   Rng& rng = b.rng();
+  if (const int m = b.pick_model(FurnitureKind::kLamp, V3d(0.6, 0.6, 2.1), V3d(0.1, 0.1, 1.0));
+      m >= 0 && b.place_model(m, V3d(xy.x(), xy.y(), 0), yaw_rotation(rng.uniform(0, 2 * M_PI)))) {
+    const double h = b.model(m).size.z();
+    b.light(V3d(xy.x(), xy.y(), h - 0.05), Eigen::AngleAxisd(M_PI, V3d::UnitX()).toRotationMatrix(), V2d(0.25, 0.25),
+            V3(1.1f, 0.9f, 0.65f) * 6.0f);
+    b.occupy(FloorRect{xy.x() - 0.25, xy.y() - 0.25, xy.x() + 0.25, xy.y() + 0.25});
+    return;
+  }
   const int metal = b.flat(rng.chance(0.5) ? V3(0.04f, 0.04f, 0.04f) : V3(0.6f, 0.55f, 0.45f));
   b.cylinder(V3d(xy.x(), xy.y(), 0), 0.15, 0.025, metal);
   b.cylinder(V3d(xy.x(), xy.y(), 0.025), 0.012, height - 0.3, metal).bottom_cap = false;
@@ -407,6 +488,10 @@ int add_clutter(SceneBuilder& b, const Surface& s, int count, double margin) {
     ++placed;
     const double yaw = s.yaw + item_yaw;
     const V3d base = s.world(lx, ly, 0);
+    // A real small object (vase, lamp, kitchenware, ...) of about this footprint.
+    if (const int m = b.pick_model(FurnitureKind::kSmall, V3d(fx * 1.3, fy * 1.3, 0.45), V3d(fx * 0.3, fy * 0.3, 0.01));
+        m >= 0 && b.place_model(m, base, yaw_rotation(yaw)))
+      continue;
     switch (kind) {
       case 0: {
         double z = 0;

@@ -46,6 +46,9 @@ Eigen::Vector3d add_bookcase(SceneBuilder& b, const RoomFrame& room, int wall, d
 /// A chest of drawers against a wall; returns its top surface.
 Surface add_cabinet(SceneBuilder& b, const RoomFrame& room, int wall, double s, const Eigen::Vector3d& size, int material);
 void add_sofa(SceneBuilder& b, const RoomFrame& room, int wall, double s, double width, int fabric, int seats);
+/// A real bed (furniture catalogue) with its head against a free stretch of `wall`; false when
+/// the catalogue has none or there is no room (nothing placed: beds have no procedural version).
+bool add_bed(SceneBuilder& b, const RoomFrame& room, WallSpots& spots, int wall);
 void add_plant(SceneBuilder& b, const Eigen::Vector2d& xy, double height);
 void add_floor_lamp(SceneBuilder& b, const Eigen::Vector2d& xy, double height);
 void add_bin(SceneBuilder& b, const Eigen::Vector2d& xy);

@@ -105,6 +105,11 @@ std::string describe_sequence(const SequenceSpec& spec, const SynthOptions& opti
                      "# Make it again, byte for byte (same machine and build): dfslam synth --spec THIS_FILE --out DIR\n" +
                      summary;
   for (const std::string& f : files) text += "# image texture: " + f + "\n";
+  // Real furniture models (Sweet Home 3D catalogues): each with its creator and licence, as the
+  // CC-BY licences ask.
+  std::set<std::string> models;
+  for (const MeshObject& m : s.meshes) models.insert(m.source);
+  for (const std::string& m : models) text += "# furniture model: " + m + "\n";
   SequenceDescription d{spec, options};
   return text + "\n" + dump_options_yaml(d);
 }

@@ -1,4 +1,5 @@
 #include "synth/image_texture.h"
+#include "synth/zip_archive.h"
 
 #include <algorithm>
 #include <cctype>
@@ -79,10 +80,16 @@ std::vector<unsigned char> decode_gimp_pattern(std::string_view bytes, const std
 LinearImage load_image_texture(const std::string& path, int max_side) {
   int w = 0, h = 0;
   std::vector<unsigned char> rgb;
+  // "ARCHIVE!/MEMBER": an image inside a zip archive (furniture catalogues, furniture_catalog.h).
+  const std::size_t bang = path.find("!/");
   if (lower(fs::path(path).extension().string()) == ".pat") {
-    rgb = decode_gimp_pattern(read_file(path), path, &w, &h);
+    rgb = decode_gimp_pattern(bang == std::string::npos ? read_file(path)
+                                                        : ZipArchive(path.substr(0, bang)).read(path.substr(bang + 2)),
+                              path, &w, &h);
   } else {
-    const ImageRgb8 img = read_colour_image(path);
+    const ImageRgb8 img = bang == std::string::npos
+                              ? read_colour_image(path)
+                              : decode_colour_image(ZipArchive(path.substr(0, bang)).read(path.substr(bang + 2)), path);
     w = img.width(), h = img.height();
     rgb.resize(std::size_t(w) * h * 3);
     for (std::size_t i = 0; i < img.size(); ++i) {

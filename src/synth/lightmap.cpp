@@ -42,8 +42,10 @@ class Baker {
   Baker(const Scene& scene, const RayCaster& caster, const LightingOptions& o) : scene_(scene), caster_(caster), o_(o) {}
 
   TexelResult texel(const Patch& p, int i, int j, std::uint64_t key) const {
-    const Eigen::Vector2f uv(p.extent.x() * float(i) / float(p.lightmap_width - 1),
-                             p.extent.y() * float(j) / float(p.lightmap_height - 1));
+    const Eigen::Vector2f uv =
+        p.lightmap_width == 1 ? p.centre_uv
+                              : Eigen::Vector2f(p.extent.x() * float(i) / float(p.lightmap_width - 1),
+                                                p.extent.y() * float(j) / float(p.lightmap_height - 1));
     V3 n;
     const V3 x = surface_point(p, uv, &n) + kLift * n;
     const float spacing = static_cast<float>(o_.lightmap_texel);
@@ -156,8 +158,9 @@ std::vector<Eigen::Vector3f> bake_lighting(const Scene& scene, SceneGeometry& g,
       const int n = static_cast<int>(std::ceil(extent / options.lightmap_texel)) + 1;
       return std::clamp(n, 2, kMaxLightmapSide);
     };
-    p.lightmap_width = side(p.extent.x());
-    p.lightmap_height = side(p.extent.y());
+    const bool one = p.mesh_triangle && p.extent.maxCoeff() < options.lightmap_texel;
+    p.lightmap_width = one ? 1 : side(p.extent.x());
+    p.lightmap_height = one ? 1 : side(p.extent.y());
     p.lightmap_offset = total;
     total += p.lightmap_width * p.lightmap_height;
   }

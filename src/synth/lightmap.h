@@ -29,6 +29,7 @@ std::vector<Eigen::Vector3f> bake_lighting(const Scene& scene, SceneGeometry& ge
 /// The baked factor at (u, v) on a patch (bilinear between its texels).
 inline Eigen::Vector3f lightmap_lookup(const std::vector<Eigen::Vector3f>& texels, const Patch& p,
                                        const Eigen::Vector2f& uv) {
+  if (p.lightmap_width == 1) return texels[static_cast<std::size_t>(p.lightmap_offset)];  // a small mesh triangle
   const float fx = std::clamp(uv.x() / std::max(p.extent.x(), 1e-6f), 0.0f, 1.0f) * float(p.lightmap_width - 1);
   const float fy = std::clamp(uv.y() / std::max(p.extent.y(), 1e-6f), 0.0f, 1.0f) * float(p.lightmap_height - 1);
   const int x0 = std::min(static_cast<int>(fx), p.lightmap_width - 2);

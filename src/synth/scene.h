@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -114,6 +115,25 @@ struct Sphere {
   SurfaceMap map;
 };
 
+/// A triangle mesh in its own frame [m] (loaded furniture, furniture_catalog.h); shared by the
+/// objects that use it. Vertices are per triangle corner (3 per triangle, not shared), so that
+/// texture coordinates can differ between the faces meeting at a point.
+struct MeshShape {
+  std::vector<Eigen::Vector3f> vertices;        ///< 3 per triangle
+  std::vector<Eigen::Vector2f> uvs;             ///< per vertex (OBJ vt, v up), or empty
+  std::vector<std::uint16_t> triangle_material; ///< per triangle, into MeshObject::materials
+  std::size_t triangles() const { return vertices.size() / 3; }
+};
+
+/// A mesh placed in the world. Each triangle is a planar patch of its own (scene_geometry.h):
+/// textures follow the mesh's texture coordinates, lighting is baked per triangle.
+struct MeshObject {
+  SE3d pose;                                 ///< mesh frame to world
+  std::shared_ptr<const MeshShape> shape;
+  std::vector<int> materials;                ///< scene material of each of the mesh's materials
+  std::string source;                        ///< where it came from (model id and creator)
+};
+
 /// A rectangular emitter in the plane z = 0 of `pose`, emitting towards +z (Lambertian, uniform
 /// radiance). It lights the scene; a visible lamp surface is a separate emissive Quad.
 struct AreaLight {
@@ -140,6 +160,7 @@ struct Scene {
   std::vector<Quad> quads;
   std::vector<Cylinder> cylinders;
   std::vector<Sphere> spheres;
+  std::vector<MeshObject> meshes;
   std::vector<AreaLight> lights;
   Eigen::Vector3f ambient{0.3f, 0.3f, 0.3f};  ///< ambient radiance
   Eigen::AlignedBox3d room;           ///< interior bounds
@@ -157,7 +178,9 @@ struct Scene {
     materials.push_back(m);
     return static_cast<int>(materials.size()) - 1;
   }
-  std::size_t object_count() const { return boxes.size() + quads.size() + cylinders.size() + spheres.size(); }
+  std::size_t object_count() const {
+    return boxes.size() + quads.size() + cylinders.size() + spheres.size() + meshes.size();
+  }
 };
 
 }  // namespace df::synth

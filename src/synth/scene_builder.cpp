@@ -36,8 +36,64 @@ Eigen::Matrix3d RoomFrame::furniture_rotation(int wall) const {
   return R;
 }
 
-SceneBuilder::SceneBuilder(Scene& scene, std::uint64_t seed, const SceneOptions& options, std::vector<std::string> images)
-    : scene_(scene), rng_(seed), options_(options), images_(std::move(images)) {}
+SceneBuilder::SceneBuilder(Scene& scene, std::uint64_t seed, const SceneOptions& options, std::vector<std::string> images,
+                           const FurnitureCatalog* furniture)
+    : scene_(scene),
+      rng_(seed),
+      options_(options),
+      images_(std::move(images)),
+      furniture_(furniture && !furniture->empty() ? furniture : nullptr),
+      furniture_rng_(rng_.fork("furniture")) {}
+
+int SceneBuilder::pick_model(FurnitureKind kind, const V3d& max_size, const V3d& min_size) {
+  if (!furniture_) return -1;
+  if (!furniture_rng_.chance(options_.furniture_probability)) return -1;
+  std::vector<int> fits;
+  for (int i : furniture_->of_kind(kind)) {
+    const V3d& sz = model(i).size;
+    if ((sz.array() <= max_size.array()).all() && (sz.array() >= min_size.array()).all()) fits.push_back(i);
+  }
+  if (fits.empty()) return -1;
+  return furniture_rng_.pick(fits);
+}
+
+bool SceneBuilder::place_model(int index, const V3d& base, const Eigen::Matrix3d& R) {
+  auto it = loaded_.find(index);
+  if (it == loaded_.end()) {
+    LoadedModel lm;
+    try {
+      lm.mesh = furniture_->load(index);
+      lm.ok = lm.mesh.shape != nullptr;
+    } catch (const std::exception&) {
+      lm.ok = false;  // an unreadable model: the caller falls back to procedural furniture
+    }
+    if (lm.ok) {
+      for (const FurnitureMaterial& fm : lm.mesh.materials) {
+        if (fm.texture.empty()) {
+          lm.materials.push_back(flat(fm.diffuse));
+          continue;
+        }
+        TextureSpec t;
+        t.kind = TextureKind::kImage;
+        t.image_path = fm.texture;
+        Material m;
+        m.texture = scene_.add_texture(t);
+        m.tint = fm.diffuse.cwiseMax(0.05f);
+        lm.materials.push_back(scene_.add_material(m));
+      }
+    }
+    it = loaded_.emplace(index, std::move(lm)).first;
+  }
+  if (!it->second.ok) return false;
+  MeshObject o;
+  o.pose = SE3d(SO3d::from_matrix(R), base);
+  o.shape = it->second.mesh.shape;
+  o.materials = it->second.materials;
+  const FurnitureModel& m = model(index);
+  o.source = m.id + " (" + m.name + ", by " + m.creator + "; " + m.licence + ")";
+  scene_.meshes.push_back(std::move(o));
+  return true;
+}
 
 int SceneBuilder::clutter(double n) const { return static_cast<int>(std::lround(n * options_.clutter)); }
 

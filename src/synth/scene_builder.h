@@ -4,9 +4,11 @@
 // keeps furniture from overlapping. All randomness comes from the builder's Rng, so a scene is a
 // function of its seed.
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "synth/furniture_catalog.h"
 #include "synth/rng.h"
 #include "synth/scene.h"
 #include "synth/synth_options.h"
@@ -41,7 +43,9 @@ struct RoomFrame {
 
 class SceneBuilder {
  public:
-  SceneBuilder(Scene& scene, std::uint64_t seed, const SceneOptions& options, std::vector<std::string> image_files);
+  /// `furniture` (may be null or empty: procedural furniture only) must outlive the builder.
+  SceneBuilder(Scene& scene, std::uint64_t seed, const SceneOptions& options, std::vector<std::string> image_files,
+               const FurnitureCatalog* furniture = nullptr);
 
   Scene& scene() { return scene_; }
   Rng& rng() { return rng_; }
@@ -86,6 +90,18 @@ class SceneBuilder {
              const Eigen::Vector3f& radiance);
   CameraTarget& target(const Eigen::Vector3d& point, double radius, double distance, double weight, const std::string& name);
 
+  // ---- Real furniture (furniture_catalog.h) --------------------------------------------------
+  /// A catalogue model of `kind` whose catalogued size lies within [min_size, max_size] (width,
+  /// depth, height [m]), with probability options().furniture_probability; -1 when there is no
+  /// catalogue, none fits or the draw says procedural. Draws come from a stream of their own, and
+  /// none at all without a catalogue, so scenes without one are exactly the procedural ones.
+  int pick_model(FurnitureKind kind, const Eigen::Vector3d& max_size,
+                 const Eigen::Vector3d& min_size = Eigen::Vector3d::Zero());
+  const FurnitureModel& model(int index) const { return furniture_->models()[static_cast<std::size_t>(index)]; }
+  /// Puts model `index` with its footprint centred at base.xy, its bottom at base.z, its front
+  /// (local +y) turned by R. False (nothing placed) when the model cannot be loaded.
+  bool place_model(int index, const Eigen::Vector3d& base, const Eigen::Matrix3d& R);
+
   // ---- Floor plan ---------------------------------------------------------------------------
   bool is_free(const FloorRect& r) const;
   void occupy(const FloorRect& r) { occupied_.push_back(r); }
@@ -96,6 +112,15 @@ class SceneBuilder {
   const SceneOptions& options_;
   std::vector<std::string> images_;
   std::vector<FloorRect> occupied_;
+  const FurnitureCatalog* furniture_ = nullptr;
+  Rng furniture_rng_;
+  /// Meshes loaded for this scene (a model used twice is loaded once) and their scene materials.
+  struct LoadedModel {
+    FurnitureMesh mesh;
+    std::vector<int> materials;
+    bool ok = false;
+  };
+  std::map<int, LoadedModel> loaded_;
   int paint_texture_ = -1;  ///< the one nearly uniform texture all flat() materials share
 };
 

@@ -80,7 +80,11 @@ Scene build_scene(SceneFamily family, std::uint64_t seed, const SceneOptions& op
   Scene scene;
   scene.family = to_string(family);
   scene.seed = seed;
-  SceneBuilder b(scene, hash64(seed, hash_string(scene.family)), options, find_image_textures(options.texture_folder));
+  FurnitureCatalogOptions fo;
+  fo.max_obj_bytes = static_cast<std::size_t>(options.furniture_max_obj_kb) * 1000;
+  const FurnitureCatalog furniture = FurnitureCatalog::open(options.furniture_folder, fo);
+  SceneBuilder b(scene, hash64(seed, hash_string(scene.family)), options, find_image_textures(options.texture_folder),
+                 &furniture);
   switch (family) {
     case SceneFamily::kOffice: build_office(b); break;
     case SceneFamily::kLivingRoom: build_living_room(b); break;

@@ -30,6 +30,7 @@ class Builder {
   }
   std::uint32_t add_patch(Patch p, const SurfaceMap& map) {
     set_mapping(p, map);
+    p.group = static_cast<std::uint32_t>(g_.patches.size());
     g_.patches.push_back(p);
     return static_cast<std::uint32_t>(g_.patches.size() - 1);
   }
@@ -58,6 +59,71 @@ class Builder {
     const Eigen::Vector3d hy = q.pose.rotation().col(1) * (0.5 * q.size.y());
     const Eigen::Vector3d c = q.pose.translation();
     plane(c - hx - hy, c + hx - hy, c - hx + hy, c + hx + hy, q.material, q.map);
+  }
+
+  /// Every triangle a planar patch: (u, v) along its longest edge and across, origin at the
+  /// corner of its bounding rectangle; the texture mapping reproduces the mesh's texture
+  /// coordinates exactly (affine per triangle), in texels of the material's texture.
+  void mesh(const MeshObject& m) {
+    if (!m.shape) return;
+    const MeshShape& sh = *m.shape;
+    const Eigen::Matrix3f R = m.pose.rotation().cast<float>();
+    const V3 t = m.pose.translation().cast<float>();
+    const std::uint32_t group = static_cast<std::uint32_t>(g_.patches.size());
+    for (std::size_t k = 0; k < sh.triangles(); ++k) {
+      V3 p[3];
+      for (int i = 0; i < 3; ++i) p[i] = R * sh.vertices[3 * k + i] + t;
+      const V3 n3 = (p[1] - p[0]).cross(p[2] - p[0]);
+      if (n3.norm() < 1e-9f) continue;  // degenerate
+      int e = 0;  // longest edge from p[e] to p[(e+1)%3]
+      float best = -1;
+      for (int i = 0; i < 3; ++i) {
+        const float l = (p[(i + 1) % 3] - p[i]).squaredNorm();
+        if (l > best) best = l, e = i;
+      }
+      const V3 u = (p[(e + 1) % 3] - p[e]).normalized(), n = n3.normalized(), v = n.cross(u);
+      Eigen::Vector2f q[3];
+      Eigen::Vector2f lo(1e30f, 1e30f), hi(-1e30f, -1e30f);
+      for (int i = 0; i < 3; ++i) {
+        q[i] = Eigen::Vector2f((p[i] - p[0]).dot(u), (p[i] - p[0]).dot(v));
+        lo = lo.cwiseMin(q[i]), hi = hi.cwiseMax(q[i]);
+      }
+      Patch pt;
+      pt.shape = PatchShape::kPlane;
+      pt.origin = p[0] + lo.x() * u + lo.y() * v;
+      pt.axes.col(0) = u, pt.axes.col(1) = v, pt.axes.col(2) = n;
+      pt.extent = (hi - lo).cwiseMax(Eigen::Vector2f(1e-4f, 1e-4f));
+      pt.centre_uv = (q[0] + q[1] + q[2]) / 3.0f - lo;
+      const std::uint16_t local = sh.triangle_material.empty() ? 0 : sh.triangle_material[k];
+      pt.material = local < m.materials.size() ? m.materials[local] : 0;
+      const int tex = scene_.materials[static_cast<std::size_t>(pt.material)].texture;
+      pt.tex_matrix.setZero();
+      pt.tex_offset.setZero();
+      pt.texels_per_metre = 1;
+      if (tex >= 0 && !sh.uvs.empty()) {
+        const Eigen::Vector2i size = sizes_[static_cast<std::size_t>(tex)];
+        Eigen::Vector2f T[3];
+        for (int i = 0; i < 3; ++i) {
+          const Eigen::Vector2f w = sh.uvs[3 * k + i];
+          T[i] = Eigen::Vector2f(w.x() * float(size.x()), (1.0f - w.y()) * float(size.y()));
+          q[i] -= lo;
+        }
+        Eigen::Matrix2f Q, Tm;
+        Q << q[1] - q[0], q[2] - q[0];
+        Tm << T[1] - T[0], T[2] - T[0];
+        if (std::abs(Q.determinant()) > 1e-12f) {
+          pt.tex_matrix = Tm * Q.inverse();
+          pt.tex_offset = T[0] - pt.tex_matrix * q[0];
+          pt.texels_per_metre = std::max(std::sqrt(std::abs(pt.tex_matrix.determinant())), 1e-3f);
+        }
+      }
+      pt.group = group;
+      pt.mesh_triangle = true;
+      g_.patches.push_back(pt);
+      const std::uint32_t id = static_cast<std::uint32_t>(g_.patches.size() - 1);
+      const std::uint32_t a = vertex(p[0].cast<double>()), b = vertex(p[1].cast<double>()), c = vertex(p[2].cast<double>());
+      triangle(a, b, c, id);
+    }
   }
 
   void box(const Box& b) {
@@ -190,6 +256,7 @@ SceneGeometry tessellate_scene(const Scene& scene, const std::vector<Eigen::Vect
   for (const Box& x : scene.boxes) b.box(x);
   for (const Cylinder& c : scene.cylinders) b.cylinder(c);
   for (const Sphere& s : scene.spheres) b.sphere(s);
+  for (const MeshObject& m : scene.meshes) b.mesh(m);
   return b.take();
 }
 

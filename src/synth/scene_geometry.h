@@ -35,6 +35,13 @@ struct Patch {
   /// Baked lighting: a lightmap_width × lightmap_height grid of texels spanning [0, extent]
   /// corner to corner, starting at lightmap_offset in the scene's lightmap (set by the baker).
   int lightmap_offset = 0, lightmap_width = 0, lightmap_height = 0;
+  /// Patches of one group meet smoothly (the triangles of one mesh): the renderer anti-aliases
+  /// only where the group changes. Set by tessellate_scene (each analytic patch its own).
+  std::uint32_t group = 0;
+  /// A mesh triangle (the others are analytic surfaces): when smaller than a lightmap texel its
+  /// lighting is one texel, baked at centre_uv (its centroid), instead of a 2 × 2 grid.
+  bool mesh_triangle = false;
+  Eigen::Vector2f centre_uv = Eigen::Vector2f::Zero();
 };
 
 struct SceneGeometry {

@@ -141,7 +141,7 @@ void SceneRenderer::render(const PinholeCamera& cam, const SE3d& T_wc, int threa
             continue;
           }
           drow[x0 + k] = hits[k].t;
-          patch_of[i] = geometry_.triangle_patch[hits[k].triangle];
+          patch_of[i] = geometry_.patches[geometry_.triangle_patch[hits[k].triangle]].group;
           out->radiance.pixels[i] = shade(hits[k], origin, dir[k], inv_focal);
         }
       }

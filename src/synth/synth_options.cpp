@@ -19,6 +19,13 @@ void SceneOptions::visit(OptionsVisitor& v) {
   v.field("poster_texture_size", poster_texture_size, "texels per side of posters and other one-off textures, a power of two in 64..4096", Range::between(64, 4096));
   v.field("texture_folder", texture_folder,
           "image textures beside the procedural ones: \"\" none, \"auto\" (GIMP patterns if installed) or a folder");
+  v.field("furniture_folder", furniture_folder,
+          "Sweet Home 3D furniture catalogues (.sh3f): \"\" none (procedural furniture), \"auto\" (Debian's "
+          "sweethome3d-furniture if installed) or a folder");
+  v.field("furniture_probability", furniture_probability,
+          "chance that a piece of furniture is a real model when one fits, in [0, 1]", Range::probability());
+  v.field("furniture_max_obj_kb", furniture_max_obj_kb, "[kB] larger furniture models are not used, >= 1",
+          Range::between(1, 1000000));
   v.field("image_texture_probability", image_texture_probability,
           "chance that a surface uses an image texture when the folder has any, in [0, 1]", Range::probability());
   v.field("clutter", clutter, "multiplies the number of small objects, in [0, 4]", Range::between(0, 4));

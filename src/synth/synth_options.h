@@ -24,6 +24,15 @@ struct SceneOptions {
   /// exists (Debian's gimp-data), or a path. Files are taken in sorted name order, and the scene
   /// description lists the ones used.
   std::string texture_folder = "";
+  /// Folder of Sweet Home 3D furniture catalogues (*.sh3f; furniture_catalog.h): "" none (the
+  /// procedural furniture only, identical on every machine), "auto" Debian's
+  /// sweethome3d-furniture (/usr/share/sweethome3d/furniture) when installed, or a path.
+  std::string furniture_folder = "";
+  /// Chance that a piece of furniture (chair, table, sofa, shelf, bed, lamp, plant, clutter item)
+  /// is a real model of that kind, when the catalogue has one that fits.
+  double furniture_probability = 0.75;
+  /// Models whose OBJ is larger are not used (their triangles make the lighting slow to bake).
+  int furniture_max_obj_kb = 3000;
   /// Chance that a surface which could carry an image texture does, when any were found.
   double image_texture_probability = 0.3;
   /// Multiplies the number of small objects (clutter) each family places.

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Long training of the depth-code network on streamed synthetic data, in the background:
+# generates the training set chunk by chunk (each chunk new scenes with real furniture from
+# Debian's sweethome3d-furniture when installed) and trains a round after each chunk, resuming
+# from the checkpoint, on every chunk made so far (read from disk per batch). Validates on held-out
+# generated scenes and on the real TUM clip every train.validate_every iterations; the weights with
+# the best real-clip prediction are kept in ROOT/model/best. A learning-curve PNG is rewritten
+# after every round. Safe to kill and run again: finished chunks are kept, training resumes.
+#
+#   nohup nice -n 19 scripts/train_long.sh ROOT [CHUNKS] > ROOT/run.log 2>&1 &
+#
+# ROOT (outside the repository) gets data/chunk_NNN, val/, model/, learning_curve.png, run.log.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+root=${1:?usage: train_long.sh ROOT [CHUNKS]}
+chunks=${2:-50}
+bin=${DFSLAM_BIN:-$here/build/apps/dfslam}
+real=${DFSLAM_REAL_CLIP:-$here/../shared/data/tum_fr1_xyz_head}
+frames_per_chunk=${FRAMES_PER_CHUNK:-2000}   # 100 scenes x 2 clips x 10 frames
+iters_per_chunk=${ITERS_PER_CHUNK:-1500}
+mkdir -p "$root/data"
+export OMP_WAIT_POLICY=passive
+cfg=$root/config.yaml
+cat > "$cfg" <<YAML
+synth:
+  scene:
+    furniture_folder: auto
+    furniture_max_obj_kb: 1500
+    texture_folder: auto
+train:
+  batch_size: 8
+  learning_rate: 0.002
+  lr_decay_start: 1.0
+  validate_every: 500
+  checkpoint_every: 100
+  in_memory_frames: 0
+YAML
+gen() {  # gen OUT FRAMES SEED
+  if [ ! -f "$1/clips.txt" ]; then
+    "$bin" --config "$cfg" synth training --frames "$2" --clip-frames 10 --clips-per-scene 2 --seed "$3" \
+      --out "$1" --force --quiet
+  fi
+}
+gen "$root/val" 400 999999
+eval_args=()
+[ -d "$real" ] && eval_args=(--eval "$real")
+for ((k = 0; k < chunks; ++k)); do
+  chunk=$(printf '%s/data/chunk_%03d' "$root" "$k")
+  echo "$(date -u +%FT%TZ) chunk $k: generating $chunk"
+  gen "$chunk" "$frames_per_chunk" $((1000 + k))
+  target=$(( (k + 1) * iters_per_chunk ))
+  done_it=$(grep -o '^it [0-9]*' "$root/model/training_log.txt" 2>/dev/null | tail -1 | cut -d' ' -f2 || true)
+  if [ -n "$done_it" ] && [ "$done_it" -ge "$target" ]; then continue; fi
+  echo "$(date -u +%FT%TZ) chunk $k: training to iteration $target on $((k + 1)) chunks"
+  "$bin" --config "$cfg" train "$root"/data/chunk_* --val "$root/val" "${eval_args[@]}" --out "$root/model" \
+    --iterations "$target" || echo "$(date -u +%FT%TZ) training round failed (rc $?)"
+  python3 "$here/scripts/plot_training.py" "$root/model/training_log.txt" "$root/learning_curve.png" || true
+done
+echo "$(date -u +%FT%TZ) all $chunks chunks done"
