@@ -159,6 +159,8 @@ void eval_command(Context& ctx, const std::vector<std::string>& datasets, const 
   std::printf("(b) best code for the true depth (lambda %g): absrel %.4f  pc110 %.4f | median-scaled: absrel %.4f  "
               "pc110 %.4f  (mean median scale %.3f)\n",
               lambda, r.code.absrel, r.code.pc110, r.code_median.absrel, r.code_median.pc110, r.code_median.scale);
+  std::printf("(c) reference: a constant depth map, median-scaled: absrel %.4f  pc110 %.4f\n", r.constant_median.absrel,
+              r.constant_median.pc110);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -26,6 +27,7 @@
 #include "io/image_file.h"
 #include "io/trajectory_file.h"
 #include "synth/contact_sheet.h"
+#include "synth/furniture_catalog.h"
 #include "synth/generator.h"
 #include "synth/mesh_renderer.h"
 #include "synth/sequence_writer.h"
@@ -339,6 +341,28 @@ void register_synth_command(CLI::App& root, Context& ctx) {
   sh->add_flag("--no-depth", sheet->no_depth, "colour only");
   sh->add_flag("--force", sheet->force, "replace an existing PNG");
   sh->callback([&ctx, sheet] { run_sheet(ctx, *sheet); });
+
+  auto* fu = cmd->add_subcommand("furniture", "The furniture catalogue synth.scene.furniture_folder names (\"auto\" here "
+                                              "when unset): models per kind, per archive, and every model with its "
+                                              "creator and licence (--list)");
+  auto list = std::make_shared<bool>(false);
+  fu->add_flag("--list", *list, "one line per model: kind, size [m], id, name, creator, licence");
+  fu->callback([&ctx, list] {
+    const std::string setting = ctx.config.synth.scene.furniture_folder.empty() ? "auto" : ctx.config.synth.scene.furniture_folder;
+    synth::FurnitureCatalogOptions fo;
+    fo.max_obj_bytes = static_cast<std::size_t>(ctx.config.synth.scene.furniture_max_obj_kb) * 1000;
+    const synth::FurnitureCatalog c = synth::FurnitureCatalog::open(setting, fo);
+    std::map<std::string, int> kinds, archives;
+    for (const auto& m : c.models()) ++kinds[synth::to_string(m.kind)], ++archives[fs::path(m.archive).filename().string()];
+    std::printf("%zu usable models in %s (OBJ <= %d kB; doors, windows, vehicles, people, exteriors left out)\n",
+                c.models().size(), setting.c_str(), ctx.config.synth.scene.furniture_max_obj_kb);
+    for (const auto& [k, n] : kinds) std::printf("  %-9s %d\n", k.c_str(), n);
+    for (const auto& [a, n] : archives) std::printf("  %s: %d\n", a.c_str(), n);
+    if (*list)
+      for (const auto& m : c.models())
+        std::printf("%s\t%.2fx%.2fx%.2f\t%s\t%s\t%s\t%s\n", synth::to_string(m.kind), m.size.x(), m.size.y(), m.size.z(),
+                    m.id.c_str(), m.name.c_str(), m.creator.c_str(), m.licence.c_str());
+  });
 
   auto mesh = std::make_shared<MeshArgs>();
   auto* m = cmd->add_subcommand("mesh", "Render a PLY triangle mesh along a trajectory: colour and exact depth, TUM layout");

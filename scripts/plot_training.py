@@ -58,7 +58,7 @@ def main():
         ax[2].plot(its, [real[i].get(key, float("nan")) for i in its], "o-", label=label, ms=3)
     for y, label in ((0.459, "shipped metric 0.459"), (0.20, "target metric 0.20"), (0.12, "target median 0.12")):
         ax[2].axhline(y, ls=":", lw=1, color="grey")
-        ax[2].text(0, y, label, fontsize=7, va="bottom")
+        ax[2].text(0.01, y, label, fontsize=7, va="bottom", transform=ax[2].get_yaxis_transform())
     ax[2].set_title("real clip (tum_fr1_xyz_head, 32 frames)")
     ax[2].set_xlabel("iteration")
     ax[2].grid(True, alpha=0.3)

@@ -7,17 +7,21 @@
 # the best real-clip prediction are kept in ROOT/model/best. A learning-curve PNG is rewritten
 # after every round. Safe to kill and run again: finished chunks are kept, training resumes.
 #
-#   nohup nice -n 19 scripts/train_long.sh ROOT [CHUNKS] > ROOT/run.log 2>&1 &
+#   nohup nice -n 19 scripts/train_long.sh ROOT [CHUNKS] >> ROOT/run.log 2>&1 &
+#
+# 100 chunks (default) are 5,000 scenes and 100,000 frames (about 12 GB).
 #
 # ROOT (outside the repository) gets data/chunk_NNN, val/, model/, learning_curve.png, run.log.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 root=${1:?usage: train_long.sh ROOT [CHUNKS]}
-chunks=${2:-50}
+chunks=${2:-100}
 bin=${DFSLAM_BIN:-$here/build/apps/dfslam}
 real=${DFSLAM_REAL_CLIP:-$here/../shared/data/tum_fr1_xyz_head}
-frames_per_chunk=${FRAMES_PER_CHUNK:-2000}   # 100 scenes x 2 clips x 10 frames
-iters_per_chunk=${ITERS_PER_CHUNK:-1500}
+frames_per_chunk=${FRAMES_PER_CHUNK:-1000}   # 50 scenes x 2 clips x 10 frames
+iters_per_chunk=${ITERS_PER_CHUNK:-1000}
+# Debian's python3 has matplotlib (python3-matplotlib); a pyenv python3 first in PATH may not.
+python=${PYTHON:-$( [ -x /usr/bin/python3 ] && echo /usr/bin/python3 || echo python3 )}
 mkdir -p "$root/data"
 export OMP_WAIT_POLICY=passive
 cfg=$root/config.yaml
@@ -54,6 +58,6 @@ for ((k = 0; k < chunks; ++k)); do
   echo "$(date -u +%FT%TZ) chunk $k: training to iteration $target on $((k + 1)) chunks"
   "$bin" --config "$cfg" train "$root"/data/chunk_* --val "$root/val" "${eval_args[@]}" --out "$root/model" \
     --iterations "$target" || echo "$(date -u +%FT%TZ) training round failed (rc $?)"
-  python3 "$here/scripts/plot_training.py" "$root/model/training_log.txt" "$root/learning_curve.png" || true
+  "$python" "$here/scripts/plot_training.py" "$root/model/training_log.txt" "$root/learning_curve.png" || true
 done
 echo "$(date -u +%FT%TZ) all $chunks chunks done"

@@ -21,7 +21,8 @@ DepthScore mean(DepthScore s, int n) {
 }  // namespace
 
 NetEvalAccumulator::NetEvalAccumulator(const EvalOptions& eval) : eval_(eval) {
-  for (DepthScore* s : {&sum_.prediction, &sum_.prediction_median, &sum_.code, &sum_.code_median}) s->scale = 0;
+  for (DepthScore* s : {&sum_.prediction, &sum_.prediction_median, &sum_.code, &sum_.code_median, &sum_.constant_median})
+    s->scale = 0;
 }
 
 bool NetEvalAccumulator::add(const ImageF& truth, const ImageF& prediction, const ImageF& best_code) {
@@ -36,6 +37,7 @@ bool NetEvalAccumulator::add(const ImageF& truth, const ImageF& prediction, cons
   add_score(sum_.code, ba);
   add_score(sum_.prediction_median, pm);
   add_score(sum_.code_median, bm);
+  add_score(sum_.constant_median, compute_depth_metrics(truth, ImageF(truth.width(), truth.height(), 1.f), median));
   ++sum_.frames;
   return true;
 }
@@ -47,6 +49,7 @@ NetEvalResult NetEvalAccumulator::finish() const {
   r.prediction_median = mean(sum_.prediction_median, r.frames);
   r.code = mean(sum_.code, r.frames);
   r.code_median = mean(sum_.code_median, r.frames);
+  r.constant_median = mean(sum_.constant_median, r.frames);
   return r;
 }
 

@@ -30,6 +30,9 @@ struct NetEvalResult {
   DepthScore prediction_median;///< (a) median-scaled per image
   DepthScore code;             ///< (b) metric
   DepthScore code_median;      ///< (b) median-scaled per image
+  /// A constant depth map, median-scaled: what knowing only each image's median depth scores (the
+  /// floor a prediction's median-scaled score has to beat to show any shape at all).
+  DepthScore constant_median;
 };
 
 /// Accumulates per-image scores; finish() turns the sums into means.

@@ -228,16 +228,18 @@ FurnitureCatalog FurnitureCatalog::open(const std::string& setting, const Furnit
   for (const std::string& a : archives) {
     const ZipArchive zip(a);
     if (zip.find("PluginFurnitureCatalog.properties") < 0) continue;
-    std::string licence;
+    // The licence: the LICENSE.TXT line naming a Creative Commons licence (else one saying "license").
+    std::string licence, fallback;
     if (zip.find("LICENSE.TXT") >= 0) {
       std::stringstream ls(zip.read("LICENSE.TXT"));
       std::string l;
-      while (std::getline(ls, l) && licence.empty())
-        if (l.find_first_not_of(" \t\r") != std::string::npos && lower(l).find("license") != std::string::npos &&
-            l.size() > 12)
-          licence = l;
-      if (licence.empty()) licence = "see LICENSE.TXT in " + fs::path(a).filename().string();
+      while (std::getline(ls, l) && licence.empty()) {
+        if (!l.empty() && l.back() == '\r') l.pop_back();
+        if (lower(l).find("creative commons") != std::string::npos) licence = l;
+        else if (fallback.empty() && lower(l).find("licen") != std::string::npos && l.size() > 12) fallback = l;
+      }
     }
+    if (licence.empty()) licence = fallback.empty() ? "see LICENSE.TXT in " + fs::path(a).filename().string() : fallback;
     for (FurnitureModel& m : parse_furniture_catalog(zip.read("PluginFurnitureCatalog.properties"), a, licence)) {
       const int k = zip.find(m.model);
       if (k < 0) continue;

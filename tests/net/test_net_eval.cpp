@@ -39,6 +39,12 @@ TEST(NetEval, MedianScalingRemovesAGlobalScaleError) {
   EXPECT_NEAR(r.prediction_median.scale, 1 / 1.4, 1e-5);
   EXPECT_NEAR(r.code.absrel, 0.0, 1e-6);
   EXPECT_NEAR(r.code_median.scale, 1.0, 1e-6);
+  // A constant map knows only the median: depths 1..3 m, median 2 m, mean |2/d - 1| > 0.2.
+  EXPECT_GT(r.constant_median.absrel, 0.2);
+  EXPECT_LT(r.constant_median.absrel, 0.5);
+  NetEvalAccumulator flat{EvalOptions{}};
+  ASSERT_TRUE(flat.add(truth, ImageF(40, 30, 2.5f), truth));
+  EXPECT_NEAR(flat.finish().prediction_median.absrel, r.constant_median.absrel, 1e-6);
 }
 
 TEST(NetEval, MedianScalingKeepsShapeErrorsAndMeansPerImage) {
