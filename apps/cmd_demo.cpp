@@ -2,7 +2,8 @@
 // synthetic loop sequence is generated (an office, a closed camera path), the SLAM system runs on it
 // monocularly with the shipped network weights (`dfslam run --eval`), and the evaluation against
 // the generator's exact ground truth is printed; the run's outputs (trajectory, keyframe depth and
-// uncertainty, point cloud, summary) are left in OUT/run.
+// uncertainty, point cloud, summary) are left in OUT/run, and its report (a self-contained HTML page
+// and PNG plots) in OUT/report.html, whose path is printed last.
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "synth/generator.h"
+#include "viz/run_report.h"
 
 namespace df::app {
 namespace {
@@ -84,8 +86,15 @@ void register_demo_command(CLI::App& root, Context& ctx) {
     std::cout.flush();
     const RunResult r = run_slam(ctx, a);
     print_run_result(r, stdout);
+    // The run's report (src/viz/run_report.h): one self-contained page and its plots beside it.
+    const fs::path report_path = dir / "report.html";
+    const BuiltReport report = build_report(a.out, ReportOptions{});
+    if (!report.three_missing.empty())
+      std::cerr << "dfslam demo: warning: the report has no 3-D view: " << report.three_missing << "\n";
+    write_report(report, report_path, true);  // the demo's own folder: the previous report is replaced
     std::cout << "Look at " << a.out << "/map.ply (MeshLab, Open3D), " << a.out << "/keyframes/ (depth and sigma, mm), "
               << a.out << "/summary.json\n";
+    std::cout << "Report: " << fs::absolute(report_path).lexically_normal().string() << " (open it in a browser)\n";
   });
 }
 

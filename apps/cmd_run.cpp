@@ -15,6 +15,8 @@ namespace {
 void run_command(Context& ctx, const RunArgs& a) {
   const RunResult r = run_slam(ctx, a);
   print_run_result(r, stdout);
+  std::fflush(stdout);
+  if (r.live) r.live->serve_until_interrupted(a.view_linger_s);
 }
 
 }  // namespace
@@ -34,6 +36,21 @@ void register_run_command(CLI::App& root, Context& ctx) {
   cmd->add_option("--max-frames", a->max_frames, "stop after this many frames (0: all)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--force", a->force, "replace an existing output folder");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
+  CLI::Option* view = cmd->add_flag("--view", a->view, "serve the live viewer (browser) while the system runs; after it, until Ctrl-C");
+  cmd->add_option("--port", a->view_settings.port, "--view: TCP port (0: any free one; refused when in use)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 65535))
+      ->needs(view);
+  cmd->add_option("--bind", a->view_settings.bind,
+                  "--view: address to listen on; anything but loopback exposes the run to the network")
+      ->capture_default_str()
+      ->needs(view);
+  cmd->add_flag("--view-wait", a->view_wait, "--view: process the first frame only once a browser has the viewer open")
+      ->needs(view);
+  cmd->add_option("--view-linger", a->view_linger_s,
+                  "--view: after the run, serve the final map this many seconds (default: until Ctrl-C)")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(view);
   cmd->callback([&ctx, a] { run_command(ctx, *a); });
 }
 

@@ -1,5 +1,6 @@
 #include "apps/run_job.h"
 
+#include "apps/last_frame_sequence.h"
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -40,6 +41,19 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   if (!a.calib.empty()) calib = a.calib;
   const auto seq = open_sequence(a.source, ctx.config.io, kind, calib);
   if (a.eval && !seq->is_indexed()) throw UsageError("--eval needs a dataset with ground truth, not a stream");
+  // The viewer first: a port in use is refused before any work, and a browser can connect while
+  // the network loads.
+  std::unique_ptr<LiveView> live;
+  if (a.view) {
+    live = std::make_unique<LiveView>(a.view_settings, "dfslam run " + a.source + " (live)");
+    if (a.eval) {
+      Trajectory gt;
+      for (std::size_t i = 0; i < seq->size(); ++i)
+        if (seq->info(i).T_wc) gt.push_back({seq->info(i).timestamp, *seq->info(i).T_wc});
+      live->set_groundtruth(std::move(gt));
+    }
+  }
+  LastFrameSequence source(*seq);
 
   net::NetOptions no = ctx.config.net;
   if (!a.model.empty()) no.model = a.model;
@@ -58,6 +72,7 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
 
   RunSettings rs;
   rs.realtime = a.realtime || seq->is_live();
+  const bool mapping_on_this_thread = !a.realtime;  // System's RunMode (the runner may still pace frames)
   rs.first_frame = a.first;
   rs.max_frames = a.max_frames;
   std::atomic<bool> stop{false};
@@ -65,6 +80,7 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   const GracefulStop graceful(stop);  // SIGINT / SIGTERM: stop, then write the outputs so far
   const bool tty = ::isatty(STDERR_FILENO);
   auto progress = [&](const RunProgress& p) {
+    if (live) live->on_progress(system, p, source.last_colour(), mapping_on_this_thread);
     if (a.quiet) return;
     if (p.total > 0)
       std::fprintf(stderr, "%sframe %d/%d  %.1f fps  keyframes %d  lost %d  dropped %d%s", tty ? "\r" : "", p.frame,
@@ -74,8 +90,10 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
                    p.fps, p.keyframes, p.lost, p.dropped, tty ? "   " : "\n");
     std::fflush(stderr);
   };
-  const RunReport report = run_sequence(*seq, pipeline, system, rs, progress);
+  if (live && a.view_wait) live->wait_for_client(stop);  // a stop here ends the run at its first frame
+  const RunReport report = run_sequence(source, pipeline, system, rs, progress);
   if (!a.quiet && tty) std::fprintf(stderr, "\n");
+  if (live) live->on_finished(system, report, source.last_colour());
   if (report.interrupted) spdlog::warn("interrupted after {} frames: writing the outputs of those", report.read);
 
   int tracked = 0;
@@ -89,9 +107,13 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   result.summary["source"] = a.source;
   result.summary["factors"] = sc.slam.mapping.factors;
   result.summary["mode"] = a.realtime ? "realtime" : "offline";
+  const PinholeCamera& cam = system.camera();  // the network camera: the report's frustums
+  result.summary["camera"] = {{"fx", cam.fx}, {"fy", cam.fy}, {"cx", cam.cx}, {"cy", cam.cy},
+                              {"width", cam.width}, {"height", cam.height}};
   write_run_outputs(staged.path().string(), system, result.summary, ctx.config.slam.output);
   staged.commit();
   result.out = a.out;
+  result.live = std::move(live);
   return result;
 }
 
@@ -119,6 +141,7 @@ void print_run_result(const RunResult& r, std::FILE* out) {
                    e["depth_pc110"].get<double>(), e["depth_keyframes"].get<int>());
     std::fprintf(out, "\n");
   }
+  if (r.live) std::fprintf(out, "%s\n", r.live->traffic_summary().c_str());
   std::fprintf(out, "outputs in %s\n", r.out.c_str());
 }
 

@@ -2,10 +2,12 @@
 // The `dfslam run` job, shared by the run command and the demo: open the source, load the
 // network, run the system, evaluate, write the outputs atomically, print the summary.
 #include <cstdio>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "apps/commands.h"
+#include "apps/live_view.h"
 
 namespace df::app {
 
@@ -13,11 +15,16 @@ struct RunArgs {
   std::string source, out, kind, calib, model, factors;
   bool realtime = false, eval = false, force = false, quiet = false;
   int first = 0, max_frames = 0;
+  bool view = false;           ///< serve the live viewer while the system runs (apps/live_view.h)
+  LiveViewSettings view_settings;
+  bool view_wait = false;      ///< process the first frame only once a browser has the viewer open
+  double view_linger_s = -1;   ///< after the run, keep serving this long [s] (< 0: until Ctrl-C)
 };
 
 struct RunResult {
   std::string out;        ///< the output folder written
   nlohmann::json summary; ///< summary.json
+  std::unique_ptr<LiveView> live;  ///< the live viewer, still serving, with --view
 };
 
 /// Runs the system; throws UsageError / InputError with a clear message on bad input, before any

@@ -11,8 +11,12 @@ set(web_source_dir ${PROJECT_SOURCE_DIR}/web/src)
 file(READ ${web_source_dir}/viewer.js DFSLAM_VIEWER_JS)
 file(READ ${web_source_dir}/viewer.css DFSLAM_VIEWER_CSS)
 file(READ ${web_source_dir}/page.html DFSLAM_PAGE_HTML)
+file(READ ${web_source_dir}/live.html DFSLAM_LIVE_HTML)
+file(READ ${web_source_dir}/live.js DFSLAM_LIVE_JS)
+file(READ ${web_source_dir}/live.css DFSLAM_LIVE_CSS)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  ${web_source_dir}/viewer.js ${web_source_dir}/viewer.css ${web_source_dir}/page.html)
+  ${web_source_dir}/viewer.js ${web_source_dir}/viewer.css ${web_source_dir}/page.html
+  ${web_source_dir}/live.html ${web_source_dir}/live.js ${web_source_dir}/live.css)
 configure_file(page_sources.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/page_sources.cpp @ONLY)
 
 dfslam_module(viz

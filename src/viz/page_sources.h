@@ -10,5 +10,11 @@ const char* page_template_html();
 const char* viewer_script_js();
 /// web/src/viewer.css
 const char* viewer_style_css();
+/// web/src/live.html: the live viewer's page (`dfslam run --view`), {{NAME}} placeholders.
+const char* live_page_template_html();
+/// web/src/live.js: the live viewer's script (polls the server for what changed).
+const char* live_script_js();
+/// web/src/live.css
+const char* live_style_css();
 
 }  // namespace df

@@ -71,7 +71,17 @@ nlohmann::json report_data(const RunFolder& run, const std::optional<AteResult>&
   }
   data["points"] = {{"count_total", total}, {"positions", positions}, {"colours", colours}};
   data["frustum"] = {{"size_m", options.frustum_size * trajectory_extent(run.trajectory)},
-                     {"fov_deg", options.frustum_fov_deg}};
+                     {"fov_deg", options.frustum_fov_deg}, {"camera", nullptr}};
+  // The system's camera (summary.json's "camera", written by `dfslam run` since the live viewer):
+  // the frustums then have the run's field of view; older run folders fall back to fov_deg.
+  const auto camera = run.summary.find("camera");
+  if (camera != run.summary.end() && camera->is_object()) {
+    bool complete = true;
+    for (const char* key : {"fx", "fy", "cx", "cy", "width", "height"})
+      complete = complete && camera->contains(key) && (*camera)[key].is_number();
+    complete = complete && (*camera)["fx"].get<double>() > 0 && (*camera)["fy"].get<double>() > 0;
+    if (complete) data["frustum"]["camera"] = *camera;
+  }
   return data;
 }
 

@@ -15,7 +15,8 @@ namespace df {
 /// Keys: summary, counts {frames, keyframes, one_way_frames, lost, relocalised, loops_local},
 /// trajectory [x,y,z,…], keyframes [{index, t, p:[x,y,z], q:[x,y,z,w]}], groundtruth [x,y,z,…]
 /// (empty without ground truth), ate {rmse_m, scale, pairs} or null, points {count_total,
-/// positions [x,y,z,…], colours [r,g,b,…]}, frustum {size_m, fov_deg}.
+/// positions [x,y,z,…], colours [r,g,b,…]}, frustum {size_m, fov_deg, camera: {fx, fy, cx, cy,
+/// width, height} from summary.json's "camera", or null (then fov_deg and a 4:3 image are drawn)}.
 nlohmann::json report_data(const RunFolder& run, const std::optional<AteResult>& ate, const VizOptions& options);
 
 }  // namespace df

@@ -7,10 +7,9 @@
 #include "viz/page_sources.h"
 
 namespace df {
-namespace {
 
 // One pass over the template, so that filled-in text (three.js, data) is never searched again.
-std::string fill(const std::string& page, const std::map<std::string, std::string>& values) {
+std::string fill_page_template(const std::string& page, const std::map<std::string, std::string>& values) {
   std::string out;
   out.reserve(page.size());
   std::size_t at = 0;
@@ -26,8 +25,6 @@ std::string fill(const std::string& page, const std::map<std::string, std::strin
   }
   return out.append(page, at, std::string::npos);
 }
-
-}  // namespace
 
 std::string escape_for_script(const std::string& text) {
   static const std::string kEnd = "</script";
@@ -86,7 +83,7 @@ std::string render_report_page(const std::string& title, const nlohmann::json& d
                "\"><figcaption>" + escape_html(plot.caption) + "</figcaption></figure>\n";
   const std::string notice =
       three.available() ? "" : "The 3-D view is unavailable: " + escape_html(three.missing) + ".";
-  return fill(page_template_html(),
+  return fill_page_template(page_template_html(),
               {{"TITLE", escape_html(title)},
                {"STYLE", viewer_style_css()},
                {"NOTICE", notice},

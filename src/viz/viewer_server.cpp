@@ -4,6 +4,7 @@
 #include <sys/socket.h>
 
 #include <chrono>
+#include <csignal>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -30,6 +31,7 @@ ViewerServer::ViewerServer(const ResourceStore& store) : store_(store), server_(
       if (request.has_param("since")) since = std::strtoull(request.get_param_value("since").c_str(), nullptr, 10);
       const nlohmann::json answer = {{"version", store_.version()}, {"changed", store_.changed_since(since)}};
       response.set_content(answer.dump(), "application/json");
+      ++version_requests_;
       return;
     }
     const std::optional<Resource> resource = store_.get(request.path == "/" ? "/index.html" : request.path);
@@ -46,6 +48,12 @@ ViewerServer::~ViewerServer() { stop(); }
 
 void ViewerServer::start(const std::string& address, int port) {
   if (port < 0 || port > 65535) throw UsageError("--port " + std::to_string(port) + ": not a port number");
+  // Debian's cpp-httplib is built with CPPHTTPLIB_SEND_FLAGS 0 (no MSG_NOSIGNAL): writing to a
+  // browser that has gone away would raise SIGPIPE and end the whole program, a running SLAM job
+  // included. With SIGPIPE ignored the write fails with EPIPE and only that connection ends.
+  // Process-wide, but nothing in dfslam wants SIGPIPE's default (output goes to files, not pipes
+  // that close early).
+  std::signal(SIGPIPE, SIG_IGN);
   if (port == 0) {
     port_ = server_->bind_to_any_port(address.c_str());
     if (port_ < 0) throw InputError("cannot bind a port on " + address);

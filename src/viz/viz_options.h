@@ -8,7 +8,7 @@ struct VizOptions {
   int max_points = 40000;          ///< points of map.ply embedded in the page (evenly subsampled)
   int position_decimals = 3;       ///< decimals of embedded positions [m] (3: millimetres)
   double frustum_size = 0.05;      ///< keyframe frustum depth, as a share of the trajectory's extent
-  double frustum_fov_deg = 60;     ///< horizontal field of view drawn (the run folder holds no intrinsics)
+  double frustum_fov_deg = 60;     ///< horizontal field of view drawn when summary.json has no "camera" (older runs)
   int plot_width = 900;            ///< [px] trajectory, ATE and timing plots
   int plot_height = 560;           ///< [px] each of them
   int sheet_columns = 3;           ///< keyframes per contact sheet row (each: rgb, depth, σ)

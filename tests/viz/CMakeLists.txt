@@ -16,3 +16,12 @@ if(TARGET test_viz)
             ${PROJECT_BINARY_DIR}/web/node_modules ${CMAKE_CURRENT_BINARY_DIR}/browser)
   set_tests_properties(viz_report_in_browser PROPERTIES LABELS viz SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
+
+# The live viewer (`dfslam run --view`) in headless Chromium against a short generated run; its
+# screenshot is left in the build tree (build/tests/viz/live_browser/live_screenshot.png).
+if(TARGET test_viz AND TARGET dfslam)
+  add_test(NAME viz_live_in_browser
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_browser_test.sh $<TARGET_FILE:dfslam>
+            ${PROJECT_BINARY_DIR}/web/node_modules ${CMAKE_CURRENT_BINARY_DIR}/live_browser)
+  set_tests_properties(viz_live_in_browser PROPERTIES LABELS viz SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

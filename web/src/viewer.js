@@ -46,10 +46,19 @@
     return new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: colour }));
   }
 
-  // Camera frame: x right, y down, z forward (DESIGN.md section 3); a 4:3 image.
-  function frustum(THREE, keyframe, size, fovDeg) {
-    const hx = size * Math.tan((fovDeg * Math.PI) / 360), hy = 0.75 * hx;
-    const c = [[-hx, -hy, size], [hx, -hy, size], [hx, hy, size], [-hx, hy, size]];
+  // Camera frame: x right, y down, z forward (DESIGN.md section 3). With the run's intrinsics the
+  // corners are the image's outer pixel edges unprojected at depth `size` (its real field of view,
+  // an off-centre principal point included); without them, fovDeg across a 4:3 image.
+  function frustum(THREE, keyframe, size, fovDeg, camera) {
+    let c;
+    if (camera) {
+      const corner = (u, v) => [((u - camera.cx) / camera.fx) * size, ((v - camera.cy) / camera.fy) * size, size];
+      const w = camera.width - 0.5, h = camera.height - 0.5;
+      c = [corner(-0.5, -0.5), corner(w, -0.5), corner(w, h), corner(-0.5, h)];
+    } else {
+      const hx = size * Math.tan((fovDeg * Math.PI) / 360), hy = 0.75 * hx;
+      c = [[-hx, -hy, size], [hx, -hy, size], [hx, hy, size], [-hx, hy, size]];
+    }
     const v = [];
     for (let i = 0; i < 4; ++i) v.push(0, 0, 0, ...c[i], ...c[i], ...c[(i + 1) % 4]);
     const geometry = new THREE.BufferGeometry();
@@ -78,7 +87,7 @@
     if (data.trajectory.length) scene.add(line(THREE, data.trajectory, 0xff8c1a));
     let frustums = 0;
     for (const kf of data.keyframes) {
-      scene.add(frustum(THREE, kf, data.frustum.size_m, data.frustum.fov_deg));
+      scene.add(frustum(THREE, kf, data.frustum.size_m, data.frustum.fov_deg, data.frustum.camera));
       ++frustums;
     }
 

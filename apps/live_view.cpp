@@ -1,0 +1,244 @@
+#include "apps/live_view.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "core/error.h"
+#include "eval/ate.h"
+#include "factors/keyframe.h"
+#include "io/interrupt_cleanup.h"
+#include "slam/map_keyframe.h"
+#include "slam/run_outputs.h"
+#include "viz/live_page.h"
+#include "viz/live_publisher.h"
+#include "viz/resource_store.h"
+#include "viz/three_sources.h"
+#include "viz/viewer_server.h"
+
+namespace df::app {
+namespace {
+
+bool is_loopback(const std::string& address) {
+  return address == "127.0.0.1" || address == "::1" || address == "localhost";
+}
+
+const char* edge_kind(const GraphEdge& e) {
+  if (e.loop) return "loop";
+  switch (e.kind) {
+    case EdgeKind::kPhotometric: return "photometric";
+    case EdgeKind::kReprojection: return "reprojection";
+    case EdgeKind::kGeometric: return "geometric";
+    case EdgeKind::kOneWay: return "one_way";
+  }
+  return "?";
+}
+
+LiveFrameState frame_state(const FrameRecord& r) {
+  if (r.lost) return LiveFrameState::kLost;
+  if (r.relocalised) return LiveFrameState::kRelocalised;
+  if (r.new_keyframe) return LiveFrameState::kKeyframe;
+  if (r.one_way) return LiveFrameState::kOneWay;
+  return LiveFrameState::kTracked;
+}
+
+nlohmann::json stage(const std::vector<double>& samples) {
+  const StageSummary s = summarize_stage(samples);
+  return {{"median", s.median}, {"p95", s.p95}, {"count", s.count}};
+}
+
+/// The keyframe's decoded depth at `code` as points in its own camera frame, every stride-th pixel.
+LiveCloud keyframe_cloud(const MapKeyframe& kf, const ImageF& depth, int stride) {
+  LiveCloud cloud;
+  const PinholeCamera& cam = kf.network()->level(0).camera;
+  const ImageRgb8& colour = kf.frame().colour;
+  for (int y = 0; y < depth.height(); y += stride)
+    for (int x = 0; x < depth.width(); x += stride) {
+      const float d = depth(x, y);
+      if (!(d > 0)) continue;
+      const Eigen::Vector3d p = cam.unproject(Eigen::Vector2d(x, y), double(d));
+      for (int k = 0; k < 3; ++k) cloud.xyz.push_back(float(p[k]));
+      const Rgb8 c = colour.contains(x, y) ? colour(x, y) : Rgb8{180, 180, 180};
+      cloud.rgb.insert(cloud.rgb.end(), {c.r, c.g, c.b});
+    }
+  return cloud;
+}
+
+}  // namespace
+
+LiveView::LiveView(const LiveViewSettings& settings, const std::string& title)
+    : settings_(settings), store_(std::make_unique<ResourceStore>()) {
+  publisher_ = std::make_unique<LivePublisher>(*store_, settings_.viz);
+  const ThreeSources three = read_three_sources();
+  if (!three.available()) std::cerr << "dfslam run --view: warning: the 3-D view is unavailable: " << three.missing << "\n";
+  put_live_page(*store_, title, three);
+  if (!is_loopback(settings_.bind))
+    std::cerr << "\n*** WARNING: dfslam run --view listens on " << settings_.bind
+              << ", not on localhost: anyone who can reach this machine can watch this run. ***\n\n";
+  server_ = std::make_unique<ViewerServer>(*store_);
+  server_->start(settings_.bind, settings_.port);
+  std::cout << "dfslam run: live viewer at " << url() << std::endl;
+}
+
+LiveView::~LiveView() = default;
+
+int LiveView::port() const { return server_->port(); }
+
+std::string LiveView::url() const {
+  const std::string host = settings_.bind.find(':') != std::string::npos ? "[" + settings_.bind + "]" : settings_.bind;
+  return "http://" + host + ":" + std::to_string(port()) + "/";
+}
+
+bool LiveView::wait_for_client(const std::atomic<bool>& stop) {
+  std::cout << "dfslam run: waiting for a browser at " << url() << " before the first frame (--view-wait)" << std::endl;
+  while (!stop.load() && server_->version_requests() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  return !stop.load();
+}
+
+void LiveView::serve_until_interrupted(double max_s) {
+  std::atomic<bool> stop{false};
+  const GracefulStop graceful(stop);
+  if (max_s < 0)
+    std::cout << "dfslam run: the live viewer keeps serving the final map at " << url() << " (Ctrl-C stops)" << std::endl;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!stop.load() &&
+         (max_s < 0 || std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < max_s))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+}
+
+void LiveView::on_progress(const System& system, const RunProgress& progress, const ImageRgb8& current_frame,
+                           bool mapping_on_this_thread) {
+  publish(system, progress, current_frame, mapping_on_this_thread, nullptr);
+}
+
+void LiveView::on_finished(System& system, const RunReport& report, const ImageRgb8& current_frame) {
+  RunProgress p;
+  p.frame = report.read;
+  p.fps = report.processed / std::max(1e-9, report.wall_s);
+  p.keyframes = int(system.keyframes().size());
+  p.lost = system.lost();
+  p.dropped = report.dropped;
+  publish(system, p, current_frame, true, &system);
+}
+
+void LiveView::publish(const System& system, const RunProgress& progress, const ImageRgb8& current_frame,
+                       bool mapping_safe, System* finished) {
+  LiveUpdate u;
+  u.camera = system.camera();
+  u.phase = finished ? "finished" : "running";
+  const std::vector<FrameRecord>& records = system.records();
+  const auto keyframes = system.keyframes();
+  const MapEstimate estimate = system.estimate();
+
+  for (std::size_t i = frames_sent_; i < records.size(); ++i) {
+    const FrameRecord& r = records[i];
+    LiveFrame f;
+    f.id = r.id;
+    f.timestamp = r.timestamp;
+    f.keyframe = r.lost ? -1 : r.keyframe;
+    f.t_kc = r.T_kc.translation();
+    f.state = frame_state(r);
+    u.new_frames.push_back(f);
+  }
+  frames_sent_ = records.size();
+  if (!records.empty()) {
+    u.current_frame_id = records.back().id;
+    u.current_state = frame_state(records.back());
+  }
+  if (!current_frame.empty()) u.current_frame = current_frame;
+
+  // Poses from the mapper's estimate (as the trajectory), depth from each keyframe's snapshot: its
+  // version says when the mapper republished it; the cloud is sent again only if the code moved.
+  sent_versions_.resize(keyframes.size(), 0);
+  sent_codes_.resize(keyframes.size());
+  for (const auto& kf : keyframes) {
+    const int id = kf->id();
+    const auto snapshot = kf->snapshot();
+    LiveKeyframe k;
+    k.id = id;
+    k.version = snapshot->version;
+    k.T_wk = id < int(estimate.T_wk.size()) ? estimate.T_wk[id] : snapshot->T_wk;
+    u.keyframes.push_back(k);
+    if (sent_versions_[id] == snapshot->version && !finished) continue;
+    sent_versions_[id] = snapshot->version;
+    const Eigen::VectorXd& code = finished && id < int(estimate.codes.size()) ? estimate.codes[id] : snapshot->code;
+    const bool moved = sent_codes_[id].size() != code.size() || (sent_codes_[id] - code).cwiseAbs().maxCoeff() > 0;
+    const bool newest = id + 1 == int(keyframes.size());
+    if (!moved && !(newest && finished)) continue;
+    const ImageF depth = kf->network()->depth_image(0, code);
+    if (moved) {
+      u.clouds[id] = keyframe_cloud(*kf, depth, std::max(1, settings_.viz.cloud_stride));
+      sent_codes_[id] = code;
+    }
+    if (newest) {
+      u.depth_keyframe = id;
+      u.depth = depth;
+      if (finished) try {
+          u.sigma = finished->depth_sigma(id);
+        } catch (const std::exception& e) {
+          std::cerr << "dfslam run --view: no depth sigma for keyframe " << id << ": " << e.what() << "\n";
+        }
+    }
+  }
+
+  if (mapping_safe) {
+    std::vector<LiveEdge> edges;
+    for (const GraphEdge& e : system.edges())
+      if (e.kind != EdgeKind::kOneWay) edges.push_back({e.i, e.j, edge_kind(e)});
+    u.edges = std::move(edges);
+  }
+
+  int one_way = 0, relocalised = 0;
+  for (const FrameRecord& r : records) one_way += r.one_way, relocalised += r.relocalised;
+  nlohmann::json& n = u.numbers;
+  n["frames"] = progress.frame;
+  if (progress.total > 0) n["of_frames"] = progress.total;
+  n["processed"] = records.size();
+  n["fps"] = progress.fps;
+  n["keyframes"] = keyframes.size();
+  n["one_way_frames"] = one_way;
+  n["lost"] = system.lost();
+  n["relocalised"] = system.relocalised();
+  n["dropped"] = progress.dropped;
+  n["loops_local"] = mapping_safe ? nlohmann::json(system.mapper_stats().loops_local) : nlohmann::json(nullptr);
+  n["mapping_steps"] = estimate.steps;
+  if (groundtruth_) {
+    n["ate_sim3_rmse_m"] = nullptr;
+    EvalOptions ate_options;
+    ate_options.alignment = "sim3";
+    try {
+      const AteResult ate = evaluate_ate(*groundtruth_, system.trajectory(), ate_options);
+      n["ate_sim3_rmse_m"] = ate.error.rmse;
+      n["ate_pairs"] = ate.error.count;
+    } catch (const InputError&) {
+      // too few frames yet to align
+    }
+  }
+  n["sent_bytes_previous_update"] = publisher_->last().total();
+
+  // Stages written on this thread are always readable; the mapping stage only where it runs here.
+  const StageTimings& t = system.timings();
+  u.stages = {{"track", stage(t.track)}, {"network", stage(t.network)}, {"features", stage(t.features)},
+              {"snapshot", stage(t.snapshot)}};
+  if (mapping_safe) u.stages["mapping"] = stage(t.mapping);
+
+  publisher_->publish(u);
+  bytes_max_ = std::max(bytes_max_, publisher_->last().total());
+}
+
+std::string LiveView::traffic_summary() const {
+  char text[400];
+  const int n = std::max(1, publisher_->updates());
+  const LivePublishStats& t = publisher_->total();
+  std::snprintf(text, sizeof text,
+                "live viewer: %d updates put %.1f kB each on average (largest %.1f kB): state %.1f, frames %.2f, "
+                "clouds %.1f (%d sent), images %.1f kB per update",
+                publisher_->updates(), publisher_->bytes_total() / 1e3 / n, bytes_max_ / 1e3, t.state / 1e3 / n,
+                t.frames / 1e3 / n, t.clouds / 1e3 / n, t.clouds_sent, t.images / 1e3 / n);
+  return text;
+}
+
+}  // namespace df::app

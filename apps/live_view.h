@@ -1,0 +1,79 @@
+#pragma once
+// `dfslam run --view`: the live viewer of a running system. It owns the viewer's store, its HTTP
+// server (src/viz/viewer_server.h) and the publisher (src/viz/live_publisher.h), and reads the
+// System only where that is safe:
+//   - inside the run's progress callback, on the caller's thread between frames (records(),
+//     trajectory(), keyframes() and their snapshots, estimate(); and, offline only, where the
+//     caller's thread also runs the mapping: edges(), mapper_stats() and the mapping stage time);
+//   - after System::finish(): everything, the depth σ included.
+// So edges, loops and the mapping time are live offline and shown at the end in realtime mode, and
+// the newest keyframe's depth σ (the marginal covariance of its code, which needs the solver) is
+// shown once the run has finished: computing it mid-run would refactorise the mapper's solver
+// between frames and change the run. The HTTP threads only read the store: a slow or vanished
+// browser never waits the system.
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/trajectory.h"
+#include "slam/sequence_runner.h"
+#include "slam/system.h"
+#include "viz/live_options.h"
+
+namespace df {
+class ResourceStore;
+class ViewerServer;
+class LivePublisher;
+}  // namespace df
+
+namespace df::app {
+
+struct LiveViewSettings {
+  std::string bind = "127.0.0.1";  ///< address to listen on (anything else is announced loudly)
+  int port = 8080;                 ///< 0: any free port (printed)
+  LiveViewOptions viz;
+};
+
+class LiveView {
+ public:
+  /// Binds and starts serving the (still empty) page at once: InputError when the port is in use.
+  LiveView(const LiveViewSettings& settings, const std::string& title);
+  ~LiveView();
+  LiveView(const LiveView&) = delete;
+  LiveView& operator=(const LiveView&) = delete;
+
+  int port() const;
+  std::string url() const;
+
+  /// The ground truth for "ATE so far" (--eval); without it no ATE is shown.
+  void set_groundtruth(Trajectory groundtruth) { groundtruth_ = std::move(groundtruth); }
+  /// From the progress callback (caller's thread). `mapping_on_this_thread`: offline mode.
+  void on_progress(const System& system, const RunProgress& progress, const ImageRgb8& current_frame,
+                   bool mapping_on_this_thread);
+  /// After run_sequence() (System::finish() has run): the converged map, σ and edges.
+  void on_finished(System& system, const RunReport& report, const ImageRgb8& current_frame);
+  /// Blocks until a page has asked the server for changes (a browser has the viewer open), or
+  /// `stop` is set. Returns false when stopped.
+  bool wait_for_client(const std::atomic<bool>& stop);
+  /// After the run: keeps serving until SIGINT / SIGTERM, or for `max_s` seconds when >= 0.
+  void serve_until_interrupted(double max_s);
+  /// "N updates, … bytes per update" for the end of the run.
+  std::string traffic_summary() const;
+
+ private:
+  void publish(const System& system, const RunProgress& progress, const ImageRgb8& current_frame, bool mapping_safe,
+               System* finished);
+
+  LiveViewSettings settings_;
+  std::unique_ptr<ResourceStore> store_;
+  std::unique_ptr<LivePublisher> publisher_;
+  std::unique_ptr<ViewerServer> server_;
+  std::optional<Trajectory> groundtruth_;
+  std::size_t frames_sent_ = 0;               ///< records already sent
+  std::vector<std::uint64_t> sent_versions_;  ///< per keyframe: snapshot version last looked at
+  std::vector<Eigen::VectorXd> sent_codes_;   ///< per keyframe: the code its cloud was sent at
+  std::size_t bytes_max_ = 0;
+};
+
+}  // namespace df::app
