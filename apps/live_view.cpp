@@ -126,6 +126,7 @@ void LiveView::on_finished(System& system, const RunReport& report, const ImageR
 
 void LiveView::publish(const System& system, const RunProgress& progress, const ImageRgb8& current_frame,
                        bool mapping_safe, System* finished) {
+  const auto t0 = std::chrono::steady_clock::now();
   LiveUpdate u;
   u.camera = system.camera();
   u.phase = finished ? "finished" : "running";
@@ -227,17 +228,22 @@ void LiveView::publish(const System& system, const RunProgress& progress, const 
 
   publisher_->publish(u);
   bytes_max_ = std::max(bytes_max_, publisher_->last().total());
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (!finished) publish_ms_.push_back(ms);  // the end's σ is not part of the run's time
 }
 
 std::string LiveView::traffic_summary() const {
-  char text[400];
+  char text[600];
   const int n = std::max(1, publisher_->updates());
   const LivePublishStats& t = publisher_->total();
+  const StageSummary s = summarize_stage(publish_ms_);
   std::snprintf(text, sizeof text,
                 "live viewer: %d updates put %.1f kB each on average (largest %.1f kB): state %.1f, frames %.2f, "
-                "clouds %.1f (%d sent), images %.1f kB per update",
+                "clouds %.1f (%d sent), images %.1f kB per update; publishing on the run's thread %.1f ms median, "
+                "%.1f ms at most per update",
                 publisher_->updates(), publisher_->bytes_total() / 1e3 / n, bytes_max_ / 1e3, t.state / 1e3 / n,
-                t.frames / 1e3 / n, t.clouds / 1e3 / n, t.clouds_sent, t.images / 1e3 / n);
+                t.frames / 1e3 / n, t.clouds / 1e3 / n, t.clouds_sent, t.images / 1e3 / n, s.median,
+                publish_ms_.empty() ? 0.0 : *std::max_element(publish_ms_.begin(), publish_ms_.end()));
   return text;
 }
 

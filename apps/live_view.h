@@ -74,6 +74,7 @@ class LiveView {
   std::vector<std::uint64_t> sent_versions_;  ///< per keyframe: snapshot version last looked at
   std::vector<Eigen::VectorXd> sent_codes_;   ///< per keyframe: the code its cloud was sent at
   std::size_t bytes_max_ = 0;
+  std::vector<double> publish_ms_;            ///< [ms] per running update, on the run's thread
 };
 
 }  // namespace df::app

@@ -198,3 +198,26 @@ TEST(ReportPage, DataWithAScriptEndTagStaysInsideItsScript) {
 
 }  // namespace
 }  // namespace df
+
+namespace df {
+namespace {
+
+// The frustums' field of view: the run's camera from summary.json when it has one (dfslam run
+// writes it), the fixed frustum_fov_deg only for older run folders.
+TEST(RunReport, FrustumsUseTheRunsCamera) {
+  test::RunFixture fixture;
+  const BuiltReport older = build_report(fixture.run_dir, options_with_three());
+  EXPECT_TRUE(older.data["frustum"]["camera"].is_null());
+  nlohmann::json summary = nlohmann::json::parse(test::read_text(fixture.run_dir / "summary.json"));
+  summary["camera"] = {{"fx", 200.0}, {"fy", 190.0}, {"cx", 127.5}, {"cy", 95.5}, {"width", 256}, {"height", 192}};
+  test::write_text(fixture.run_dir / "summary.json", summary.dump());
+  const BuiltReport report = build_report(fixture.run_dir, options_with_three());
+  EXPECT_EQ(report.data["frustum"]["camera"], summary["camera"]);
+  EXPECT_EQ(embedded_data(report.html)["frustum"]["camera"]["fy"], 190.0);
+  summary["camera"]["fx"] = 0;  // not a camera: ignored
+  test::write_text(fixture.run_dir / "summary.json", summary.dump());
+  EXPECT_TRUE(build_report(fixture.run_dir, options_with_three()).data["frustum"]["camera"].is_null());
+}
+
+}  // namespace
+}  // namespace df
