@@ -166,7 +166,9 @@ void LiveView::publish(const System& system, const RunProgress& progress, const 
     if (sent_versions_[id] == snapshot->version && !finished) continue;
     sent_versions_[id] = snapshot->version;
     const Eigen::VectorXd& code = finished && id < int(estimate.codes.size()) ? estimate.codes[id] : snapshot->code;
-    const bool moved = sent_codes_[id].size() != code.size() || (sent_codes_[id] - code).cwiseAbs().maxCoeff() > 0;
+    const double tolerance = finished ? 0.0 : settings_.viz.cloud_code_tolerance;
+    const bool moved =
+        sent_codes_[id].size() != code.size() || (sent_codes_[id] - code).cwiseAbs().maxCoeff() > tolerance;
     const bool newest = id + 1 == int(keyframes.size());
     if (!moved && !(newest && finished)) continue;
     const ImageF depth = kf->network()->depth_image(0, code);

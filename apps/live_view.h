@@ -10,7 +10,7 @@
 // the newest keyframe's depth σ (the marginal covariance of its code, which needs the solver) is
 // shown once the run has finished: computing it mid-run would refactorise the mapper's solver
 // between frames and change the run. The HTTP threads only read the store: a slow or vanished
-// browser never waits the system.
+// browser never makes the system wait.
 #include <atomic>
 #include <memory>
 #include <optional>

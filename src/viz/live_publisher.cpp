@@ -13,7 +13,7 @@ namespace {
 
 double rounded(double value, double unit) { return std::round(value / unit) * unit; }
 
-std::string frame_png(const ImageRgb8& colour, int max_width, int compression) {
+std::string frame_jpeg(const ImageRgb8& colour, int max_width, int quality) {
   const cv::Mat rgb(colour.height(), colour.width(), CV_8UC3, const_cast<Rgb8*>(colour.data()));
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
@@ -22,7 +22,7 @@ std::string frame_png(const ImageRgb8& colour, int max_width, int compression) {
     cv::resize(bgr, bgr, {max_width, height}, 0, 0, cv::INTER_AREA);
   }
   std::vector<unsigned char> bytes;
-  cv::imencode(".png", bgr, bytes, {cv::IMWRITE_PNG_COMPRESSION, compression});
+  cv::imencode(".jpg", bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, quality});
   return std::string(bytes.begin(), bytes.end());
 }
 
@@ -80,9 +80,9 @@ void LivePublisher::publish(const LiveUpdate& u) {
 
   nlohmann::json images = nlohmann::json::object();
   if (u.current_frame) {
-    std::string body = frame_png(*u.current_frame, options_.frame_width, options_.png_compression);
+    std::string body = frame_jpeg(*u.current_frame, options_.frame_width, options_.frame_jpeg_quality);
     sent.images += body.size();
-    store_.put("/live/frame.png", "image/png", std::move(body));
+    store_.put("/live/frame.jpg", "image/jpeg", std::move(body));
   }
   if (u.depth) {
     ColourMapRange range;

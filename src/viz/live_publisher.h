@@ -7,7 +7,7 @@
 //                               x, y, z the position in the keyframe's frame (put once, never again)
 //   /live/clouds/<id>.bin       a keyframe's points (keyframe frame): uint32 count, count·3 float32,
 //                               count·3 uint8, little-endian; put again only when its depth changed
-//   /live/frame.png, /live/depth.png, /live/sigma.png   the current frame, the newest keyframe's
+//   /live/frame.jpg, /live/depth.png, /live/sigma.png   the current frame, the newest keyframe's
 //                               depth and σ as colour maps with a scale bar
 // A client that connects late asks since=0 and gets every frame chunk and cloud: the whole map.
 // publish() runs on the caller's thread (the SLAM loop's); the HTTP threads only read the store.

@@ -48,11 +48,11 @@ ViewerServer::~ViewerServer() { stop(); }
 
 void ViewerServer::start(const std::string& address, int port) {
   if (port < 0 || port > 65535) throw UsageError("--port " + std::to_string(port) + ": not a port number");
-  // Debian's cpp-httplib is built with CPPHTTPLIB_SEND_FLAGS 0 (no MSG_NOSIGNAL): writing to a
-  // browser that has gone away would raise SIGPIPE and end the whole program, a running SLAM job
-  // included. With SIGPIPE ignored the write fails with EPIPE and only that connection ends.
-  // Process-wide, but nothing in dfslam wants SIGPIPE's default (output goes to files, not pipes
-  // that close early).
+  // Debian's cpp-httplib is built with CPPHTTPLIB_SEND_FLAGS 0 (no MSG_NOSIGNAL): a write to a
+  // connection the peer has already reset can raise SIGPIPE, whose default ends the whole program,
+  // a running SLAM job included. Ignored, the write fails with EPIPE and only that connection ends.
+  // (Process-wide; the viewer's tests with vanishing clients pass with or without it, since
+  // cpp-httplib stops writing at the first failed send, so this is a guard, not a fix of a seen crash.)
   std::signal(SIGPIPE, SIG_IGN);
   if (port == 0) {
     port_ = server_->bind_to_any_port(address.c_str());

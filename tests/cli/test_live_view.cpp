@@ -108,7 +108,7 @@ TEST(LiveView, VanishingClientsDoNotStopTheRunAndALateClientGetsTheWholeMap) {
   ASSERT_EQ(http_get(port, "/api/version?since=0").status, 200);
   int vanished = 0;
   while (!fs::exists(out / "summary.json") && vanished < 400) {
-    for (const char* target : {"/three.min.js", "/live/state.json", "/live/frame.png", "/api/version?since=0"})
+    for (const char* target : {"/three.min.js", "/live/state.json", "/live/frame.jpg", "/api/version?since=0"})
       vanish(port, target), ++vanished;
     std::this_thread::sleep_for(20ms);
   }

@@ -14,6 +14,7 @@ if [ ! -d "$node_modules/playwright-core" ] || [ ! -d "$node_modules/three" ]; t
 fi
 rm -rf "$work" && mkdir -p "$work"
 export OMP_WAIT_POLICY=passive
-# 30 frames at 128x96 of the office loop (the system rectifies them onto its 256x192 camera).
-"$dfslam" synth --scene office --motion loop --frames 30 --size 128x96 --quiet --out "$work/seq"
+# 60 frames at 128x96 of the office loop (the system rectifies them onto its 256x192 camera): long
+# enough (several progress updates, one per 0.5 s) for the page to see the numbers change.
+"$dfslam" synth --scene office --motion loop --frames 60 --size 128x96 --quiet --out "$work/seq"
 node "$here/web/test/live_browser.mjs" "$dfslam" "$work/seq" "$work" "$work/live_screenshot.png" "$node_modules"

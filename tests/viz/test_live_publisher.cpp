@@ -139,7 +139,8 @@ TEST_F(LivePublisherTest, OnlyWhatChangedIsPutAgain) {
 
 TEST_F(LivePublisherTest, ClientsThatVanishOrNeverReadDoNotHoldUpPublishing) {
   // A resource far larger than the socket buffers, so that the server is still writing when the
-  // client goes away (SIGPIPE would end this test process if the server did not guard against it).
+  // client goes away. (The server also ignores SIGPIPE; this test passes without that guard too,
+  // cpp-httplib stopping at the first failed send, so it does not prove the guard needed.)
   LiveUpdate big = update_number(0);
   big.clouds[0] = cloud_of(1 << 20, 1.0f);  // 15 MB
   publisher.publish(big);

@@ -220,7 +220,7 @@
         const k = keyframeEntry(id);
         k.cloudData = parseCloud(buffer);
         if (k.cloud && three) { three.scene.remove(k.cloud); k.cloud.geometry.dispose(); k.cloud = null; }
-      } else if (path.endsWith('.png')) {
+      } else if (path.endsWith('.png') || path.endsWith('.jpg')) {
         document.getElementById(path.slice('/live/'.length, -'.png'.length)).src = path + '?v=' + answer.version;
       } else if (path === '/live/state.json') {
         newState = await (await fetch(path)).json();
@@ -238,7 +238,9 @@
       view.frames = frames.size;
       view.phase = state.phase;
       view.updates += 1;
-      if (view.framesSeen[view.framesSeen.length - 1] !== state.numbers.frames) view.framesSeen.push(state.numbers.frames);
+      // The frame counts of the states seen while the run was going (tests: the numbers update live).
+      if (state.phase === 'running' && view.framesSeen[view.framesSeen.length - 1] !== state.numbers.frames)
+        view.framesSeen.push(state.numbers.frames);
       showNumbers();
       rebuild3d();
     }

@@ -62,7 +62,7 @@ try {
   for (let i = 0; i < 2400; ++i) {
     view = await page.evaluate(() => window.dfslamLive && { ...window.dfslamLive });
     if (process.env.LIVE_BROWSER_DEBUG) console.log(Date.now(), JSON.stringify(view));
-    if (view && view.phase === 'running' && view.framesSeen.length) running.add(view.framesSeen[view.framesSeen.length - 1]);
+    if (view) for (const frames of view.framesSeen) running.add(frames);  // counts of states seen while running
     if (view && view.phase === 'finished') break;
     await sleep(100);
   }
