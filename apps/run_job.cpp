@@ -1,5 +1,6 @@
 #include "apps/run_job.h"
 
+#include "apps/last_frame_sequence.h"
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -61,6 +62,19 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   if (!a.calib.empty()) calib = a.calib;
   const auto seq = open_sequence(a.source, ctx.config.io, kind, calib);
   if (a.eval && !seq->is_indexed()) throw UsageError("--eval needs a dataset with ground truth, not a stream");
+  // The viewer first: a port in use is refused before any work, and a browser can connect while
+  // the network loads.
+  std::unique_ptr<LiveView> live;
+  if (a.view) {
+    live = std::make_unique<LiveView>(a.view_settings, "dfslam run " + a.source + " (live)");
+    if (a.eval) {
+      Trajectory gt;
+      for (std::size_t i = 0; i < seq->size(); ++i)
+        if (seq->info(i).T_wc) gt.push_back({seq->info(i).timestamp, *seq->info(i).T_wc});
+      live->set_groundtruth(std::move(gt));
+    }
+  }
+  LastFrameSequence source(*seq);
 
   net::NetOptions no = ctx.config.net;
   if (!a.model.empty()) no.model = a.model;
@@ -95,6 +109,7 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
 
   RunSettings rs;
   rs.realtime = a.realtime || seq->is_live();
+  const bool mapping_on_this_thread = !a.realtime;  // System's RunMode (the runner may still pace frames)
   rs.first_frame = a.first;
   rs.max_frames = a.max_frames;
   std::atomic<bool> stop{false};
@@ -102,6 +117,7 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   const GracefulStop graceful(stop);  // SIGINT / SIGTERM: stop, then write the outputs so far
   const bool tty = ::isatty(STDERR_FILENO);
   auto progress = [&](const RunProgress& p) {
+    if (live) live->on_progress(system, p, source.last_colour(), mapping_on_this_thread);
     if (a.quiet) return;
     if (p.total > 0)
       std::fprintf(stderr, "%sframe %d/%d  %.1f fps  keyframes %d  lost %d  dropped %d%s", tty ? "\r" : "", p.frame,
@@ -111,8 +127,10 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
                    p.fps, p.keyframes, p.lost, p.dropped, tty ? "   " : "\n");
     std::fflush(stderr);
   };
-  const RunReport report = run_sequence(*seq, pipeline, system, rs, progress);
+  if (live && a.view_wait) live->wait_for_client(stop);  // a stop here ends the run at its first frame
+  const RunReport report = run_sequence(source, pipeline, system, rs, progress);
   if (!a.quiet && tty) std::fprintf(stderr, "\n");
+  if (live) live->on_finished(system, report, source.last_colour());
   if (report.interrupted) spdlog::warn("interrupted after {} frames: writing the outputs of those", report.read);
 
   int tracked = 0;
@@ -129,6 +147,9 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   if (!a.load_map.empty()) result.summary["map_loaded"] = a.load_map;
   if (a.localize) result.summary["localize"] = true;
   if (!a.save_map.empty()) result.summary["map_saved"] = a.save_map;
+  const PinholeCamera& cam = system.camera();  // the network camera: the report's frustums
+  result.summary["camera"] = {{"fx", cam.fx}, {"fy", cam.fy}, {"cx", cam.cx}, {"cy", cam.cy},
+                              {"width", cam.width}, {"height", cam.height}};
   write_run_outputs(staged.path().string(), system, result.summary, ctx.config.slam.output);
   if (!a.save_map.empty()) {
     MapState map = system.export_map();
@@ -137,6 +158,7 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   }
   staged.commit();
   result.out = a.out;
+  result.live = std::move(live);
   return result;
 }
 
@@ -165,6 +187,7 @@ void print_run_result(const RunResult& r, std::FILE* out) {
     std::fprintf(out, "\n");
   }
   if (s.contains("map_saved")) std::fprintf(out, "map saved to %s\n", s["map_saved"].get<std::string>().c_str());
+  if (r.live) std::fprintf(out, "%s\n", r.live->traffic_summary().c_str());
   std::fprintf(out, "outputs in %s\n", r.out.c_str());
 }
 
