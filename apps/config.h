@@ -13,6 +13,7 @@
 #include "track/odometry.h"
 #include "net/depth_net.h"
 #include "net/trainer.h"
+#include "place/place_options.h"
 #include "slam/sfm_experiment.h"
 #include "slam/slam_options.h"
 
@@ -32,6 +33,7 @@ struct Config {
   FactorOptions factors;
   SfmOptions sfm;
   SlamOptions slam;
+  PlaceOptions place;
 
   void visit(OptionsVisitor& v) {
     v.section("camera", camera, "the network camera that input frames are rectified onto");
@@ -47,6 +49,7 @@ struct Config {
     v.section("factors", factors, "the keyframe map's factors: photometric, geometric, reprojection, priors");
     v.section("sfm", sfm, "the multi-view code optimisation experiment (dfslam sfm)");
     v.section("slam", slam, "the SLAM system (dfslam run); tracking options come from track.tracker");
+    v.section("place", place, "place recognition: vocabulary, keyframe database (dfslam run's loops; dfslam vocab and place-eval take flags)");
   }
 };
 

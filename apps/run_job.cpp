@@ -52,6 +52,7 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   sc.factors = ctx.config.factors;
   sc.features = ctx.config.features;
   sc.graph = ctx.config.graph;
+  sc.place = ctx.config.place;
   System system(sc, network, a.realtime ? RunMode::kRealtime : RunMode::kOffline);
   const FramePipeline pipeline(seq->calibration().colour, system.camera(), system.frame_levels(),
                                seq->calibration().source.empty() ? a.source : seq->calibration().source);
@@ -98,10 +99,11 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
 void print_run_result(const RunResult& r, std::FILE* out) {
   const nlohmann::json& s = r.summary;
   std::fprintf(out, "frames %d (tracked %d), keyframes %d, one-way frames %d, lost %d, relocalised %d, dropped %d, "
-               "skipped %d, local loops %d\n",
+               "skipped %d, local loops %d, global loops %d (%d candidates, %d rejected)\n",
                s["frames"].get<int>(), s["tracked"].get<int>(), s["keyframes"].get<int>(),
                s["one_way_frames"].get<int>(), s["lost"].get<int>(), s["relocalised"].get<int>(),
-               s["dropped"].get<int>(), s["skipped"].get<int>(), s["loops_local"].get<int>());
+               s["dropped"].get<int>(), s["skipped"].get<int>(), s["loops_local"].get<int>(),
+               s["loops_global"].get<int>(), s["loop_candidates"].get<int>(), s["loops_rejected"].get<int>());
   std::fprintf(out, "wall %.2f s, %.1f frames/s; median / p95 [ms]:", s["wall_s"].get<double>(), s["fps"].get<double>());
   for (const char* stage : {"rectify", "track", "network", "features", "mapping"}) {
     const auto& t = s["timing_ms"][stage];

@@ -4,5 +4,5 @@
 file(GLOB slam_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 dfslam_module(slam
   SOURCES ${slam_sources}
-  PUBLIC_DEPS df::factors df::features df::graph df::eval df::track df::net df::io df::core nlohmann_json::nlohmann_json
+  PUBLIC_DEPS df::factors df::features df::place df::graph df::eval df::track df::net df::io df::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS spdlog::spdlog)

@@ -8,6 +8,8 @@
 #include "factors/photometric_factor.h"
 #include "factors/priors.h"
 #include "factors/reprojection_factor.h"
+#include "graph/between_factor.h"
+#include "graph/noise_model.h"
 #include "features/pair_matching.h"
 #include "slam/sfm_experiment.h"
 
@@ -72,21 +74,8 @@ int GraphBuilder::connect(const std::shared_ptr<const MapKeyframe>& x, const std
   int matches = 0;
   if (factor_set_ & kSfmReprojection) {
     const PairMatches pm = match_pair(p.a->features(), p.b->features(), p.a->network()->level(0).camera, features_);
-    if (!pm.pairs.empty()) {
-      std::vector<Correspondence> ab, ba;
-      for (const PixelPair& m : pm.pairs) {
-        ab.push_back({m.x_i.cast<double>(), m.x_j.cast<double>(), 1.0});
-        ba.push_back({m.x_j.cast<double>(), m.x_i.cast<double>(), 1.0});
-      }
-      matches = int(pm.pairs.size());
-      change.factors.push_back(std::make_shared<ReprojectionFactor>(p.a->pose_key(), p.a->code_key(), p.b->pose_key(),
-                                                                    p.a->network(), p.b->network()->level(0).camera,
-                                                                    ab, factors_.reprojection));
-      change.factors.push_back(std::make_shared<ReprojectionFactor>(p.b->pose_key(), p.b->code_key(), p.a->pose_key(),
-                                                                    p.b->network(), p.a->network()->level(0).camera,
-                                                                    ba, factors_.reprojection));
-      p.reprojection = true;
-    }
+    add_reprojection(p, pm.pairs, change);
+    matches = int(pm.pairs.size());
   }
   if (factor_set_ & kSfmGeometric) {
     change.factors.push_back(std::make_shared<GeometricFactor>(p.a->pose_key(), p.a->code_key(), p.b->pose_key(),
@@ -98,6 +87,54 @@ int GraphBuilder::connect(const std::shared_ptr<const MapKeyframe>& x, const std
     p.geometric = true;
   }
   return matches;
+}
+
+void GraphBuilder::add_reprojection(Pair& p, const std::vector<PixelPair>& pairs, Change& change) {
+  if (pairs.empty()) return;
+  std::vector<Correspondence> ab, ba;
+  for (const PixelPair& m : pairs) {
+    ab.push_back({m.x_i.cast<double>(), m.x_j.cast<double>(), 1.0});
+    ba.push_back({m.x_j.cast<double>(), m.x_i.cast<double>(), 1.0});
+  }
+  change.factors.push_back(std::make_shared<ReprojectionFactor>(p.a->pose_key(), p.a->code_key(), p.b->pose_key(),
+                                                                p.a->network(), p.b->network()->level(0).camera, ab,
+                                                                factors_.reprojection));
+  change.factors.push_back(std::make_shared<ReprojectionFactor>(p.b->pose_key(), p.b->code_key(), p.a->pose_key(),
+                                                                p.b->network(), p.a->network()->level(0).camera, ba,
+                                                                factors_.reprojection));
+  p.reprojection = true;
+}
+
+void GraphBuilder::connect_loop(const std::shared_ptr<const MapKeyframe>& x, const std::shared_ptr<const MapKeyframe>& y,
+                                const SE3d& T_xy, double sigma_translation, double sigma_rotation,
+                                const std::vector<PixelPair>& matches, Change& change) {
+  if (x->id() == y->id()) throw std::invalid_argument("GraphBuilder::connect_loop: a keyframe with itself");
+  const auto key = ordered(x->id(), y->id());
+  if (pairs_.count(key)) throw std::invalid_argument("GraphBuilder::connect_loop: the keyframes are connected already");
+  Pair& p = pairs_[key];
+  const bool forward = x->id() < y->id();
+  p.a = forward ? x : y;
+  p.b = forward ? y : x;
+  p.level = 0;
+  p.loop = true;
+  p.photometric = false;
+  p.relative_pose = true;
+  Eigen::VectorXd sigmas(6);
+  sigmas << sigma_translation, sigma_translation, sigma_translation, sigma_rotation, sigma_rotation, sigma_rotation;
+  const SE3d T_ab = forward ? T_xy : T_xy.inverse();
+  change.factors.push_back(std::make_shared<BetweenFactor>(p.a->pose_key(), p.b->pose_key(), T_ab, NoiseModel::sigmas(sigmas)));
+  if (forward) {
+    add_reprojection(p, matches, change);
+  } else {
+    std::vector<PixelPair> swapped;
+    for (const PixelPair& m : matches) {
+      PixelPair s = m;
+      std::swap(s.x_i, s.x_j);
+      std::swap(s.keypoint_i, s.keypoint_j);
+      swapped.push_back(s);
+    }
+    add_reprojection(p, swapped, change);
+  }
 }
 
 void GraphBuilder::add_one_way_frame(int frame_id, const std::shared_ptr<const Keyframe>& images, const SE3d& T_wc,
@@ -113,7 +150,7 @@ void GraphBuilder::forget_one_way_frame(int frame_id) { one_way_.erase(frame_id)
 
 void GraphBuilder::advance_schedule(Change& change) {
   for (auto& [key, p] : pairs_) {
-    if (p.level == 0) continue;
+    if (p.level == 0 || !p.photometric) continue;
     if (++p.steps < std::max(1, mapping_.steps_per_level)) continue;
     if (p.pho_ab == 0 || p.pho_ba == 0) continue;  // not committed yet
     change.remove.push_back(p.pho_ab);
@@ -139,7 +176,8 @@ int GraphBuilder::pairs_in_schedule() const {
 std::vector<GraphEdge> GraphBuilder::edges() const {
   std::vector<GraphEdge> out;
   for (const auto& [key, p] : pairs_) {
-    out.push_back({key.first, key.second, EdgeKind::kPhotometric, p.loop});
+    if (p.photometric) out.push_back({key.first, key.second, EdgeKind::kPhotometric, p.loop});
+    if (p.relative_pose) out.push_back({key.first, key.second, EdgeKind::kRelativePose, p.loop});
     if (p.reprojection) out.push_back({key.first, key.second, EdgeKind::kReprojection, p.loop});
     if (p.geometric) out.push_back({key.first, key.second, EdgeKind::kGeometric, p.loop});
   }

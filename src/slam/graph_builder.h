@@ -16,6 +16,7 @@
 
 #include "factors/factor_options.h"
 #include "features/feature_options.h"
+#include "features/pair_matching.h"
 #include "graph/incremental_solver.h"
 #include "slam/map_keyframe.h"
 #include "slam/slam_options.h"
@@ -26,7 +27,7 @@ namespace df {
 unsigned parse_factor_set(const std::string& text);
 
 /// One edge of the graph, for outputs and viewers.
-enum class EdgeKind { kPhotometric, kReprojection, kGeometric, kOneWay };
+enum class EdgeKind { kPhotometric, kReprojection, kGeometric, kOneWay, kRelativePose };
 struct GraphEdge {
   int i = 0, j = 0;  ///< keyframe ids (kOneWay: j is the frame id)
   EdgeKind kind = EdgeKind::kPhotometric;
@@ -57,6 +58,14 @@ class GraphBuilder {
   /// matches used (0 without reprojection factors). `loop`: marks the edges as a loop closure.
   int connect(const std::shared_ptr<const MapKeyframe>& a, const std::shared_ptr<const MapKeyframe>& b, bool loop,
               Change& change);
+  /// A global loop between keyframes a and b (not yet connected; std::invalid_argument if they
+  /// are): a relative-pose factor on the measured T_ab = T_a⁻¹ · T_b (pose of b in a's camera)
+  /// with standard deviations sigma_translation [m] and sigma_rotation [rad], and, for non-empty
+  /// `matches` (x_i [pixels] in a, x_j in b), reprojection factors in both directions. No
+  /// photometric factor: its basin is too small for a far loop (paper section V).
+  void connect_loop(const std::shared_ptr<const MapKeyframe>& a, const std::shared_ptr<const MapKeyframe>& b,
+                    const SE3d& T_ab, double sigma_translation, double sigma_rotation,
+                    const std::vector<PixelPair>& matches, Change& change);
   /// A one-way frame: pose variable at T_wc and the photometric factor from keyframe `kf` into it.
   void add_one_way_frame(int frame_id, const std::shared_ptr<const Keyframe>& images, const SE3d& T_wc,
                          const std::shared_ptr<const MapKeyframe>& kf, Change& change);
@@ -81,8 +90,11 @@ class GraphBuilder {
     int steps = 0;  ///< mapping steps at this level
     FactorId pho_ab = 0, pho_ba = 0;
     bool reprojection = false, geometric = false, loop = false;
+    bool photometric = true;  ///< false for a global loop's pair (relative pose + reprojection)
+    bool relative_pose = false;
   };
   void add_photometric(Pair& p, Change& change);
+  void add_reprojection(Pair& p, const std::vector<PixelPair>& matches, Change& change);
   void want(Change& change, FactorId* id) const { change.wanted.emplace_back(change.factors.size() - 1, id); }
 
   MappingOptions mapping_;

@@ -24,11 +24,14 @@ void add_timing(UpdateTiming& sum, const UpdateTiming& t) {
 }  // namespace
 
 Mapper::Mapper(const SlamOptions& slam, const FactorOptions& factors, const FeatureOptions& features,
-               const GraphOptions& graph, const TrackerOptions& tracker, int network_levels)
+               const GraphOptions& graph, const TrackerOptions& tracker, int network_levels,
+               std::shared_ptr<KeyframePlaces> places)
     : options_(slam),
       tracker_options_(tracker),
       loop_tracker_(tracker),
       builder_(slam.mapping, factors, features, parse_factor_set(slam.mapping.factors), network_levels) {
+  if (places)
+    global_loops_ = std::make_unique<LoopCloser>(slam.loops, slam.mapping.active_window, features, tracker, std::move(places));
   GraphOptions g = graph;
   g.max_iterations_per_update = 1;  // each call says how many it wants (update + optimize)
   g.validate();
@@ -98,6 +101,11 @@ void Mapper::add_keyframe(std::shared_ptr<MapKeyframe> kf, const SE3d& T_wk, int
     stats_.matches += builder_.connect(keyframes_[k], kf, /*loop=*/false, change);
   stats_.matching_ms += ms_since(t0);
   local_loops(kf, T_wk, change);
+  // Global loops (loop_closer.h): a closed one moves the whole chain, so it gets more iterations.
+  if (global_loops_ &&
+      !global_loops_->add_keyframe(kf, T_wk, keyframes_, [&](int id) { return solver_->pose(keyframes_[id]->pose_key()); },
+                                   builder_, change, stats_.global_loops).empty())
+    iterations = std::max(iterations, options_.loops.iterations);
   keyframes_.push_back(kf);
   apply(change, iterations);
 }

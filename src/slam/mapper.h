@@ -18,6 +18,8 @@
 #include "graph/graph_options.h"
 #include "graph/incremental_solver.h"
 #include "slam/graph_builder.h"
+#include "slam/keyframe_places.h"
+#include "slam/loop_closer.h"
 #include "slam/map_keyframe.h"
 #include "slam/slam_options.h"
 #include "track/tracker.h"
@@ -47,12 +49,16 @@ struct MapperStats {
   double marginalise_ms = 0;  ///< marginalising one-way frames
   double loops_ms = 0;        ///< verifying local loop candidates by tracking
   double matching_ms = 0;     ///< BRISK matching and verification for reprojection factors
+  LoopStats global_loops;     ///< global loop closure (loop_closer.h)
 };
 
 class Mapper {
  public:
+  /// `places`: the place-recognition index new keyframes join and global loops are found in
+  /// (null: no global loop closure).
   Mapper(const SlamOptions& slam, const FactorOptions& factors, const FeatureOptions& features,
-         const GraphOptions& graph, const TrackerOptions& tracker, int network_levels);
+         const GraphOptions& graph, const TrackerOptions& tracker, int network_levels,
+         std::shared_ptr<KeyframePlaces> places = nullptr);
 
   /// Adds a keyframe at T_wk (its tracked pose), connects it to the last `connections` keyframes
   /// and to verified local loop candidates, and runs `iterations` solver iterations.
@@ -86,6 +92,7 @@ class Mapper {
   Tracker loop_tracker_;
   std::unique_ptr<IncrementalSolver> solver_;
   GraphBuilder builder_;
+  std::unique_ptr<LoopCloser> global_loops_;  ///< null without a place index
   std::vector<std::shared_ptr<MapKeyframe>> keyframes_;
   struct OneWay {
     int frame_id;

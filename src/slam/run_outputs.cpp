@@ -48,6 +48,22 @@ nlohmann::json run_summary(System& system, const RunReport& report, const std::o
   j["interrupted"] = report.interrupted;
   j["loops_local"] = m.loops_local;
   j["loop_candidates_local"] = m.loop_attempts;
+  j["loops_global"] = m.global_loops.closed;
+  j["loop_candidates"] = m.global_loops.candidates;
+  j["loops_rejected"] = m.global_loops.rejected;
+  nlohmann::json loops = nlohmann::json::array();
+  for (const LoopRecord& l : m.global_loops.loops)
+    loops.push_back({{"frame", l.frame},
+                     {"keyframe", l.keyframe},
+                     {"candidate", l.candidate},
+                     {"score", l.score},
+                     {"matches", l.matches},
+                     {"pnp_inliers", l.pnp_inliers},
+                     {"inlier_ratio", l.inlier_ratio},
+                     {"correction_cm", 100 * l.correction_m},
+                     {"correction_deg", l.correction_deg}});
+  j["loops"] = loops;
+  j["loop_rejections"] = m.global_loops.rejections;
   j["reprojection_matches"] = m.matches;
   j["mapping_steps"] = m.steps;
   j["solver_iterations"] = m.iterations;
@@ -66,7 +82,8 @@ nlohmann::json run_summary(System& system, const RunReport& report, const std::o
                                 {"factorize", m.solver.factorize},   {"solve", m.solver.solve},
                                 {"evaluate", m.solver.evaluate},     {"structure", m.solver.structure},
                                 {"publish_snapshots", m.publish_ms}, {"marginalise", m.marginalise_ms},
-                                {"local_loops", m.loops_ms},         {"matching", m.matching_ms}};
+                                {"local_loops", m.loops_ms},         {"matching", m.matching_ms},
+                                {"global_loops", m.global_loops.ms}};
   if (!report.warnings.empty()) j["warnings"] = report.warnings;
   if (ev) {
     nlohmann::json e{{"ate_sim3_rmse_m", ev->ate_sim3_rmse_m}, {"ate_scale", ev->ate_scale},

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/options.h"
+#include "slam/loop_closure_options.h"
 
 namespace df {
 
@@ -127,11 +128,13 @@ struct SlamOptions {
   MappingOptions mapping;
   FrontEndOptions front_end;
   OutputOptions output;
+  LoopClosureOptions loops;
   void visit(OptionsVisitor& v) {
     v.section("keyframes", keyframes, "keyframe selection");
     v.section("mapping", mapping, "the keyframe map: factors, schedule, one-way frames, local loops");
     v.section("front_end", front_end, "frame tracking: motion model, hypotheses, lost test");
     v.section("output", output, "outputs of dfslam run: point cloud density and confidence");
+    v.section("loops", loops, "global loop closure and appearance relocalisation (place recognition)");
   }
 };
 

@@ -8,7 +8,9 @@
 #include "core/pyramid.h"
 #include "features/keypoints.h"
 #include "net/depth_net.h"
+#include "slam/appearance_relocaliser.h"
 #include "slam/graph_builder.h"
+#include "slam/keyframe_places.h"
 #include "slam/pose_distance.h"
 #include "slam/sfm_experiment.h"
 #include "slam/stopwatch.h"
@@ -39,7 +41,14 @@ System::System(const SystemConfig& config, const net::DepthNet& net, RunMode mod
       factor_set_(parse_factor_set(config.slam.mapping.factors)),
       tracker_(config.tracker),
       detector_(std::make_unique<Detector>(config.features.keypoints)),
-      mapper_(config.slam, config.factors, config.features, config.graph, config.tracker, net.config().levels) {
+      places_(config.slam.loops.enabled || config.slam.loops.relocalise_by_appearance
+                  ? std::make_shared<KeyframePlaces>(config.place)
+                  : nullptr),
+      appearance_(places_ && config.slam.loops.relocalise_by_appearance
+                      ? std::make_unique<AppearanceRelocaliser>(config.slam.loops, config.features, config.tracker, places_)
+                      : nullptr),
+      mapper_(config.slam, config.factors, config.features, config.graph, config.tracker, net.config().levels,
+              places_) {
   if (config.tracker.levels < 1) throw UsageError("track.tracker.levels must be >= 1");
   if (config.slam.mapping.connections < 1) throw UsageError("slam.mapping.connections must be >= 1");
   if (mode_ == RunMode::kRealtime) mapping_thread_ = std::thread([this] { mapping_loop(); });
@@ -80,7 +89,7 @@ std::shared_ptr<MapKeyframe> System::make_keyframe(const std::shared_ptr<const S
   const double network_ms = ms_since(t0);
   t0 = StageClock::now();
   FrameFeatures features;
-  if (factor_set_ & kSfmReprojection) features = detector_->brisk.detect(frame->gray());
+  if ((factor_set_ & kSfmReprojection) || places_) features = detector_->brisk.detect(frame->gray());
   const double features_ms = ms_since(t0);
   int id;
   {
@@ -111,13 +120,18 @@ void System::start_map(const std::shared_ptr<const SlamFrame>& frame, FrameRecor
   push({kf, nullptr, SE3d(), -1});
 }
 
-int System::closest_keyframe(const SE3d& T_wc) const {
+int System::closest_keyframe(const SE3d& T_wc, int also) const {
   std::lock_guard<std::mutex> lock(keyframes_mutex_);
   const int n = int(keyframes_.size());
   const int first = std::max(0, n - config_.slam.mapping.active_window);
   int best = n - 1;
   double best_d = 1e300;
-  for (int k = first; k < n; ++k) {
+  // `also` (the previous frame's keyframe) first: after a relocalisation or a loop it may lie
+  // outside the active window, and the frames that follow keep tracking against it.
+  std::vector<int> ks;
+  if (also >= 0 && also < first) ks.push_back(also);
+  for (int k = first; k < n; ++k) ks.push_back(k);
+  for (int k : ks) {
     const auto s = keyframes_[k]->snapshot();
     const SE3d rel = s->T_wk.inverse() * T_wc;
     const double d = rel.translation().norm() / std::max(1e-3, s->median_depth) + rel.so3().log().norm();
@@ -140,7 +154,7 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
   const FrameRecord& prev = records_[*last_tracked_];
   const SE3d T_prev = world_pose(prev);
   const SE3d T_pred = fe.motion_model && velocity_ ? T_prev * *velocity_ : T_prev;
-  const int k = closest_keyframe(T_pred);
+  const int k = closest_keyframe(T_pred, prev.keyframe);
   std::shared_ptr<const TrackingSnapshot> snap;
   {
     std::lock_guard<std::mutex> lock(keyframes_mutex_);
@@ -185,7 +199,17 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
     }
   }
   r.keyframe = k;  // unless relocalisation finds a better keyframe below
-  if (best.lost || implausible(best)) {
+  // Relocalisation by appearance first (appearance_relocaliser.h), then by alignment below.
+  if (appearance_ && (best.lost || implausible(best))) {
+    const std::optional<PlaceMatch> m = appearance_->relocalise(frame, keyframes());
+    if (m && m->track.inlier_ratio >= fe.relocalisation_min_inlier_ratio && (best.lost || m->track.error < best.error)) {
+      best = m->track;
+      snap = m->snapshot;
+      r.relocalised = true;
+      r.keyframe = m->keyframe;
+    }
+  }
+  if (!r.relocalised && (best.lost || implausible(best))) {
     // Relocalisation: the frame aligned at low resolution against every keyframe from that
     // keyframe's pose; the few best by error are refined at full resolution and the best refined
     // alignment wins (the coarse error alone picks wrong keyframes too often after a jump).
@@ -240,6 +264,7 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
     if (last_tracked_ && !r.new_keyframe) {
       const SE3d T_prev = world_pose(records_[*last_tracked_]);
       velocity_ = T_prev.inverse() * world_pose(r);
+      if (r.relocalised) velocity_.reset();  // a jump, not a motion to extrapolate
       ++frames_since_keyframe_;
       // Keyframe selection: the tracked frame has drifted from its keyframe's view.
       const auto s = keyframes()[r.keyframe]->snapshot();

@@ -23,6 +23,7 @@
 #include "factors/factor_options.h"
 #include "features/feature_options.h"
 #include "graph/graph_options.h"
+#include "place/place_options.h"
 #include "slam/frame.h"
 #include "slam/map_keyframe.h"
 #include "slam/mapper.h"
@@ -34,6 +35,8 @@ namespace df {
 namespace net {
 class DepthNet;
 }
+class KeyframePlaces;
+class AppearanceRelocaliser;
 
 enum class RunMode {
   kOffline,   ///< every frame processed, mapping on the caller's thread to convergence, deterministic
@@ -47,6 +50,7 @@ struct SystemConfig {
   FactorOptions factors;
   FeatureOptions features;
   GraphOptions graph;
+  PlaceOptions place;  ///< the vocabulary and database of global loops and relocalisation (slam.loops)
 };
 
 /// What happened to one frame.
@@ -115,7 +119,8 @@ class System {
   void start_map(const std::shared_ptr<const SlamFrame>& frame, FrameRecord& r);
   std::shared_ptr<MapKeyframe> make_keyframe(const std::shared_ptr<const SlamFrame>& frame, const SE3d& T_wc);
   void track(const SlamFrame& frame, FrameRecord& r);
-  int closest_keyframe(const SE3d& T_wc) const;
+  /// The active window's keyframe closest to T_wc, or keyframe `also` (≥ 0) when that is closer.
+  int closest_keyframe(const SE3d& T_wc, int also = -1) const;
   bool textureless(const SlamFrame& frame) const;
   void push(Job job);
   void run_job(Job& job, int keyframe_iterations);
@@ -132,6 +137,8 @@ class System {
   Tracker tracker_;
   struct Detector;
   std::unique_ptr<Detector> detector_;
+  std::shared_ptr<KeyframePlaces> places_;  ///< null when neither global loops nor appearance relocalisation
+  std::unique_ptr<AppearanceRelocaliser> appearance_;  ///< tracking thread's; null when off
   Mapper mapper_;
 
   mutable std::mutex keyframes_mutex_;
