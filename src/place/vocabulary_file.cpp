@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/checksum.h"
 #include "core/error.h"
 
 namespace df {
@@ -39,15 +40,6 @@ void check_magic_and_version(std::string_view b, const std::string& file) {
 }  // namespace
 
 std::string to_string(VocabularyKind kind) { return kind == VocabularyKind::kTree ? "tree" : "hash"; }
-
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ull;  // the 64-bit FNV offset basis
-  for (char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 std::string pack_vocabulary_file(VocabularyKind kind, std::string_view payload) {
   std::string out(kMagic, sizeof(kMagic));

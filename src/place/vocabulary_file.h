@@ -27,9 +27,6 @@ enum class VocabularyKind : std::uint32_t { kTree = 1, kHash = 2 };
 /// "tree" or "hash".
 std::string to_string(VocabularyKind kind);
 
-/// FNV-1a, 64 bits.
-std::uint64_t fnv1a64(std::string_view bytes);
-
 /// The file's bytes: header, then `payload`.
 std::string pack_vocabulary_file(VocabularyKind kind, std::string_view payload);
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 
+#include "core/checksum.h"
 #include "core/error.h"
 
 namespace df {
@@ -20,15 +21,6 @@ constexpr int kMaxLevels = 16;
 constexpr int kMaxPriorKeys = 64;
 /// A saved rotation's quaternion must be unit to this tolerance.
 constexpr double kUnitTolerance = 1e-6;
-
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ull;  // the 64-bit FNV offset basis
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;  // the 64-bit FNV prime
-  }
-  return h;
-}
 
 /// Floats are copied in blocks where the machine is little-endian (as the file), else one by one.
 bool host_is_little_endian() {

@@ -213,27 +213,10 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
     }
   }
   if (!r.relocalised && (best.lost || implausible(best))) {
-    // Relocalisation: the frame aligned at low resolution against every keyframe from that
-    // keyframe's pose; the few best by error are refined at full resolution and the best refined
-    // alignment wins (the coarse error alone picks wrong keyframes too often after a jump).
-    std::vector<std::shared_ptr<const TrackingSnapshot>> snaps;
-    std::vector<const TrackingProblem*> problems;
-    for (const auto& kf : keyframes()) {
-      snaps.push_back(kf->snapshot());
-      problems.push_back(snaps.back()->problem.get());
-    }
-    std::vector<RelocalisationResult> candidates = relocalisation_candidates(tracker_, problems, frame.pyramid);
-    candidates.erase(std::find_if(candidates.begin(), candidates.end(), [](const auto& c) { return c.track.lost; }),
-                     candidates.end());
-    if (int(candidates.size()) > fe.relocalisation_candidates) candidates.resize(fe.relocalisation_candidates);
-    for (const RelocalisationResult& c : candidates) {
-      const TrackResult refined = tracker_.track(*problems[c.keyframe], frame.pyramid, c.track.T_wc);
-      if (refined.lost || refined.inlier_ratio < fe.relocalisation_min_inlier_ratio) continue;
-      if (!best.lost && refined.error >= best.error) continue;
-      best = refined;
-      snap = snaps[c.keyframe];
+    const int kf = relocalise_by_alignment(frame, best, snap);
+    if (kf >= 0) {
       r.relocalised = true;
-      r.keyframe = c.keyframe;
+      r.keyframe = kf;
     }
   }
   r.lost = best.lost;
@@ -415,8 +398,11 @@ ImageF System::depth_sigma(int id) {
   return depth_sigma_image(*kf->network(), code, mapper_.code_covariance(id));
 }
 
-void System::relocalise_in_map(const SlamFrame& frame, FrameRecord& r) {
-  // As track()'s relocalisation, without a tracked pose to compare with.
+int System::relocalise_by_alignment(const SlamFrame& frame, TrackResult& best,
+                                    std::shared_ptr<const TrackingSnapshot>& snap) {
+  // The frame aligned at low resolution against every keyframe from that keyframe's pose; the few
+  // best by error are refined at full resolution and the best refined alignment wins (the coarse
+  // error alone picks wrong keyframes too often after a jump).
   const FrontEndOptions& fe = config_.slam.front_end;
   std::vector<std::shared_ptr<const TrackingSnapshot>> snaps;
   std::vector<const TrackingProblem*> problems;
@@ -428,18 +414,40 @@ void System::relocalise_in_map(const SlamFrame& frame, FrameRecord& r) {
   candidates.erase(std::find_if(candidates.begin(), candidates.end(), [](const auto& c) { return c.track.lost; }),
                    candidates.end());
   if (int(candidates.size()) > fe.relocalisation_candidates) candidates.resize(fe.relocalisation_candidates);
-  r.lost = true;
+  int found = -1;
   for (const RelocalisationResult& c : candidates) {
     const TrackResult refined = tracker_.track(*problems[c.keyframe], frame.pyramid, c.track.T_wc);
     if (refined.lost || refined.inlier_ratio < fe.relocalisation_min_inlier_ratio) continue;
-    if (!r.lost && refined.error >= r.error) continue;
-    r.lost = false;
-    r.relocalised = true;
-    r.keyframe = c.keyframe;
-    r.inlier_ratio = refined.inlier_ratio;
-    r.error = refined.error;
-    r.T_kc = snaps[c.keyframe]->T_wk.inverse() * refined.T_wc;
+    if (!best.lost && refined.error >= best.error) continue;
+    best = refined;
+    snap = snaps[c.keyframe];
+    found = c.keyframe;
   }
+  return found;
+}
+
+void System::relocalise_in_map(const SlamFrame& frame, FrameRecord& r) {
+  // As track()'s relocalisation (appearance first, then alignment), without a tracked pose.
+  TrackResult best;
+  best.lost = true;
+  std::shared_ptr<const TrackingSnapshot> snap;
+  int kf = -1;
+  if (appearance_) {
+    const std::optional<PlaceMatch> m = appearance_->relocalise(frame, keyframes());
+    if (m && m->track.inlier_ratio >= config_.slam.front_end.relocalisation_min_inlier_ratio) {
+      best = m->track;
+      snap = m->snapshot;
+      kf = m->keyframe;
+    }
+  }
+  if (kf < 0) kf = relocalise_by_alignment(frame, best, snap);
+  r.lost = kf < 0;
+  if (r.lost) return;
+  r.relocalised = true;
+  r.keyframe = kf;
+  r.inlier_ratio = best.inlier_ratio;
+  r.error = best.error;
+  r.T_kc = snap->T_wk.inverse() * best.T_wc;
 }
 
 void System::load_map(const MapState& map, bool localize) {

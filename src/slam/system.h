@@ -133,6 +133,10 @@ class System {
   void start_map(const std::shared_ptr<const SlamFrame>& frame, FrameRecord& r);
   /// The first frame after load_map: relocalised against every keyframe (lost if none fits).
   void relocalise_in_map(const SlamFrame& frame, FrameRecord& r);
+  /// Relocalisation by low-resolution alignment against every keyframe: when the best refined
+  /// alignment beats `best` (or `best` is lost) it replaces `best` and `snap`; returns its keyframe
+  /// or −1.
+  int relocalise_by_alignment(const SlamFrame& frame, TrackResult& best, std::shared_ptr<const TrackingSnapshot>& snap);
   std::shared_ptr<MapKeyframe> make_keyframe(const std::shared_ptr<const SlamFrame>& frame, const SE3d& T_wc);
   void track(const SlamFrame& frame, FrameRecord& r);
   /// The active window's keyframe closest to T_wc, or keyframe `also` (≥ 0) when that is closer.

@@ -1,6 +1,7 @@
 // The vocabulary file container: every damaged header or payload is refused with its reason.
 #include <gtest/gtest.h>
 
+#include "core/checksum.h"
 #include "place/vocabulary_file.h"
 #include "vocabulary_test_util.h"
 
