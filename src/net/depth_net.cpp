@@ -86,11 +86,16 @@ DepthNet DepthNet::create(const NetConfig& config, std::uint64_t seed, const Net
   {
     // Seeded initialisation without changing the process's random state: the default generator's
     // state is put back afterwards (the thread count is the program's, set_torch_threads).
+    // (The generator's mutex is taken per call: the model's initialisers draw from it too.)
     at::Generator gen = at::detail::getDefaultCPUGenerator();
-    std::lock_guard<std::mutex> lock(gen.mutex());
-    const at::Tensor state = gen.get_state();
-    gen.set_current_seed(seed);
+    at::Tensor state;
+    {
+      std::lock_guard<std::mutex> lock(gen.mutex());
+      state = gen.get_state();
+      gen.set_current_seed(seed);
+    }
     impl->model = DepthCodeModel(config);
+    std::lock_guard<std::mutex> lock(gen.mutex());
     gen.set_state(state);
   }
   impl->threads = std::max(1, options.threads);
