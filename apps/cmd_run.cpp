@@ -18,7 +18,7 @@ void run_command(Context& ctx, const RunArgs& a) {
   const RunResult r = run_slam(ctx, a);
   print_run_result(r, stdout);
   std::fflush(stdout);
-  if (r.live) r.live->serve_until_interrupted(a.view_linger_s);
+  if (r.live) r.live->serve_until_interrupted(a.view_linger_s, *r.stop_serving);
 }
 
 }  // namespace

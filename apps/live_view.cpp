@@ -98,9 +98,7 @@ bool LiveView::wait_for_client(const std::atomic<bool>& stop) {
   return !stop.load();
 }
 
-void LiveView::serve_until_interrupted(double max_s) {
-  std::atomic<bool> stop{false};
-  const GracefulStop graceful(stop);
+void LiveView::serve_until_interrupted(double max_s, const std::atomic<bool>& stop) {
   if (max_s < 0)
     std::cout << "dfslam run: the live viewer keeps serving the final map at " << url() << " (Ctrl-C stops)" << std::endl;
   const auto t0 = std::chrono::steady_clock::now();

@@ -56,8 +56,9 @@ class LiveView {
   /// Blocks until a page has asked the server for changes (a browser has the viewer open), or
   /// `stop` is set. Returns false when stopped.
   bool wait_for_client(const std::atomic<bool>& stop);
-  /// After the run: keeps serving until SIGINT / SIGTERM, or for `max_s` seconds when >= 0.
-  void serve_until_interrupted(double max_s);
+  /// After the run: keeps serving until `stop` is set (SIGINT / SIGTERM: RunResult::stop_serving),
+  /// or for `max_s` seconds when >= 0.
+  void serve_until_interrupted(double max_s, const std::atomic<bool>& stop);
   /// "N updates, … bytes per update" for the end of the run.
   std::string traffic_summary() const;
 

@@ -157,6 +157,10 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
     map.model_hash = model_hash;
     save_map_file(a.save_map, map, a.force ? Overwrite::kYes : Overwrite::kNo);
   }
+  if (live) {
+    result.stop_serving = std::make_shared<std::atomic<bool>>(false);
+    result.serving = std::make_shared<GracefulStop>(*result.stop_serving);
+  }
   staged.commit();
   result.out = a.out;
   result.live = std::move(live);

@@ -1,6 +1,7 @@
 #pragma once
 // The `dfslam run` job, shared by the run command and the demo: open the source, load the
 // network, run the system, evaluate, write the outputs atomically, print the summary.
+#include <atomic>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 
 #include "apps/commands.h"
 #include "apps/live_view.h"
+#include "io/interrupt_cleanup.h"
 
 namespace df::app {
 
@@ -28,6 +30,11 @@ struct RunResult {
   std::string out;        ///< the output folder written
   nlohmann::json summary; ///< summary.json
   std::unique_ptr<LiveView> live;  ///< the live viewer, still serving, with --view
+  /// With --view: SIGINT / SIGTERM after the run set this flag (the viewer stops serving, exit 0).
+  /// Taken over from the run's own handler before the outputs became visible, so no signal falls
+  /// between the two into the default cleanup.
+  std::shared_ptr<std::atomic<bool>> stop_serving;
+  std::shared_ptr<GracefulStop> serving;
 };
 
 /// Runs the system; throws UsageError / InputError with a clear message on bad input, before any

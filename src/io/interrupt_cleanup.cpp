@@ -3,10 +3,12 @@
 #include <pthread.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <map>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 namespace df {
 namespace fs = std::filesystem;
@@ -17,7 +19,7 @@ struct Registry {
   std::recursive_mutex mutex;  // recursive: a registration may be made inside without_interruption()
   std::map<long, fs::path> paths;
   long next_id = 0;
-  std::atomic<bool>* stop = nullptr;  // a GracefulStop's flag
+  std::vector<std::atomic<bool>*> stops;  // the living GracefulStops' flags, newest last
 };
 
 Registry& registry() {
@@ -69,8 +71,8 @@ void install_interrupt_cleanup() {
       {
         Registry& r = registry();
         std::lock_guard<std::recursive_mutex> lock(r.mutex);
-        if (r.stop && !r.stop->load()) {
-          r.stop->store(true);  // the first signal asks the work to stop; a second one ends it
+        if (!r.stops.empty() && !r.stops.back()->load()) {
+          r.stops.back()->store(true);  // the first signal asks the work to stop; a second one ends it
           continue;
         }
       }
@@ -82,13 +84,14 @@ void install_interrupt_cleanup() {
 GracefulStop::GracefulStop(std::atomic<bool>& flag) {
   Registry& r = registry();
   std::lock_guard<std::recursive_mutex> lock(r.mutex);
-  r.stop = &flag;
+  r.stops.push_back(&flag);
+  flag_ = &flag;
 }
 
 GracefulStop::~GracefulStop() {
   Registry& r = registry();
   std::lock_guard<std::recursive_mutex> lock(r.mutex);
-  r.stop = nullptr;
+  r.stops.erase(std::find(r.stops.begin(), r.stops.end(), flag_));
 }
 
 CleanupRegistration::CleanupRegistration(fs::path path) {

@@ -22,13 +22,18 @@ void install_interrupt_cleanup();
 
 /// While one lives, the first SIGINT / SIGTERM / SIGHUP only sets `flag` (the work then stops by
 /// itself and finishes properly, e.g. `dfslam run` writes the outputs of the frames so far); a
-/// second signal ends the program as usual, with the cleanup. One at a time.
+/// second signal ends the program as usual, with the cleanup. Several may live: the newest gets
+/// the signal, and destroying one (in any order) hands the signals back to the others, so that a
+/// stage can take over from the one before without a gap.
 class GracefulStop {
  public:
   explicit GracefulStop(std::atomic<bool>& flag);
   ~GracefulStop();
   GracefulStop(const GracefulStop&) = delete;
   GracefulStop& operator=(const GracefulStop&) = delete;
+
+ private:
+  std::atomic<bool>* flag_;
 };
 
 /// A path removed (recursively) if the program is interrupted while the registration lives.
