@@ -1,5 +1,7 @@
 #include "slam/mapper.h"
 
+#include <spdlog/spdlog.h>
+
 #include "graph/linear_prior_factor.h"
 #include "slam/map_state.h"
 #include "slam/pose_distance.h"
@@ -203,6 +205,12 @@ void Mapper::export_graph(MapState& map) const {
     p.loop = p.loop || e.loop;
     if (e.kind == EdgeKind::kReprojection) p.reprojection = true;
     if (e.kind == EdgeKind::kGeometric) p.geometric = true;
+    // The map format has no relative-pose edge yet: such a global loop is reloaded as an ordinary
+    // pair (photometric and reprojection factors), so the reloaded graph is not the saved one.
+    if (e.kind == EdgeKind::kRelativePose)
+      spdlog::warn("map: the global loop between keyframes {} and {} is saved as an ordinary pair (the format has "
+                   "no relative-pose edge yet): the reloaded map's graph differs from this run's there",
+                   e.i, e.j);
   }
   map.pairs.clear();
   for (const auto& kv : pairs) map.pairs.push_back(kv.second);
