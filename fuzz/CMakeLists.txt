@@ -7,6 +7,11 @@ file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(src ${fuzz_sources})
   get_filename_component(name ${src} NAME_WE)
   string(REPLACE "fuzz_" "" corpus ${name})
+  if(name STREQUAL "fuzz_map_file" AND DFSLAM_SANITIZE)
+    # The map format needs the whole system (slam, net, libtorch) under ASan: a second full build
+    # that would double CI's time. Its corpus replays in the normal build (`make test`).
+    continue()
+  endif()
   if(DFSLAM_FUZZ)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE df::place df::io df::core -fsanitize=fuzzer)
