@@ -11,5 +11,7 @@ struct HttpAnswer {
 };
 
 HttpAnswer http_get(int port, const std::string& target);
+/// A TCP socket connected to 127.0.0.1:port, or −1; the caller closes it.
+int connect_loopback(int port);
 
 }  // namespace df::test

@@ -3,9 +3,7 @@
 // clients that vanish or never read do not hold up publishing, and paths outside the store are refused.
 #include "viz/live_publisher.h"
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -47,19 +45,6 @@ LiveUpdate update_number(int n) {
 std::set<std::string> changed(const ResourceStore& store, std::uint64_t since) {
   const auto paths = store.changed_since(since);
   return {paths.begin(), paths.end()};
-}
-
-int connect_to(int port) {
-  const int sock = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<std::uint16_t>(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (connect(sock, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
-    close(sock);
-    return -1;
-  }
-  return sock;
 }
 
 void send_get(int sock, const std::string& target) {
@@ -145,12 +130,12 @@ TEST_F(LivePublisherTest, ClientsThatVanishOrNeverReadDoNotHoldUpPublishing) {
   big.clouds[0] = cloud_of(1 << 20, 1.0f);  // 15 MB
   publisher.publish(big);
   // A client that asks and never reads: the server's thread stays blocked writing to it.
-  const int stalled = connect_to(server.port());
+  const int stalled = test::connect_loopback(server.port());
   ASSERT_GE(stalled, 0);
   send_get(stalled, "/live/clouds/0.bin");
   for (int i = 0; i < 20; ++i) {
     // Clients that ask and then vanish with a reset.
-    const int sock = connect_to(server.port());
+    const int sock = test::connect_loopback(server.port());
     ASSERT_GE(sock, 0);
     send_get(sock, "/live/clouds/0.bin");
     char first[64];
