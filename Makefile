@@ -35,7 +35,7 @@ test-tsan: setup
 	  -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread -DDFSLAM_BUILD_BENCH=OFF
 	cmake --build $(TSAN_BUILD) --parallel $(JOBS) --target test_slam
 	TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" $(TSAN_BUILD)/tests/slam/test_slam \
-	  --gtest_filter='MapKeyframe.*:System.RealtimeModeMapsOnItsOwnThread'
+	  --gtest_filter='MapKeyframe.*:System.RealtimeModeMapsOnItsOwnThread:System.MultiFrameInitialisationInRealtimeMode*'
 
 # The HTML report of a run folder: make report RUN=runs/r1 [REPORT=runs/r1/report.html]
 RUN ?= demo_output

@@ -175,6 +175,9 @@ void print_run_result(const RunResult& r, std::FILE* out) {
                s["one_way_frames"].get<int>(), s["lost"].get<int>(), s["relocalised"].get<int>(),
                s["dropped"].get<int>(), s["skipped"].get<int>(), s["loops_local"].get<int>(),
                s["loops_global"].get<int>(), s["loop_candidates"].get<int>(), s["loops_rejected"].get<int>());
+  if (s["initialisation"] == "multi")
+    std::fprintf(out, "started by a multi-frame initialisation (%d keyframes optimised together)\n",
+                 s["initial_keyframes"].get<int>());
   std::fprintf(out, "wall %.2f s, %.1f frames/s; median / p95 [ms]:", s["wall_s"].get<double>(), s["fps"].get<double>());
   for (const char* stage : {"rectify", "track", "network", "features", "mapping"}) {
     const auto& t = s["timing_ms"][stage];

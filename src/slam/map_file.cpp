@@ -201,7 +201,7 @@ class Reader {
 };
 
 // Frame record flags.
-constexpr std::uint32_t kLost = 1, kRelocalised = 2, kNewKeyframe = 4, kOneWay = 8, kTextureless = 16;
+constexpr std::uint32_t kLost = 1, kRelocalised = 2, kNewKeyframe = 4, kOneWay = 8, kTextureless = 16, kInitial = 32;
 // Pair flags.
 constexpr std::uint32_t kPairReprojection = 1, kPairGeometric = 2, kPairLoop = 4;
 // Value kinds of a prior's linearisation point.
@@ -316,7 +316,7 @@ void write_record(Writer& w, const FrameRecord& f) {
   w.i32(f.keyframe);
   w.pose(f.T_kc);
   w.u32((f.lost ? kLost : 0u) | (f.relocalised ? kRelocalised : 0u) | (f.new_keyframe ? kNewKeyframe : 0u) |
-        (f.one_way ? kOneWay : 0u) | (f.textureless ? kTextureless : 0u));
+        (f.one_way ? kOneWay : 0u) | (f.textureless ? kTextureless : 0u) | (f.initial ? kInitial : 0u));
   w.f64(f.inlier_ratio);
   w.f64(f.error);
 }
@@ -328,9 +328,9 @@ FrameRecord read_record(Reader& r, int keyframes) {
   f.keyframe = r.bounded(-1, keyframes - 1, "frame's keyframe");
   f.T_kc = r.pose("frame pose T_kc");
   const std::uint32_t flags = r.u32("frame flags");
-  if (flags & ~std::uint32_t(kLost | kRelocalised | kNewKeyframe | kOneWay | kTextureless)) r.fail("unknown frame flags");
+  if (flags & ~std::uint32_t(kLost | kRelocalised | kNewKeyframe | kOneWay | kTextureless | kInitial)) r.fail("unknown frame flags");
   f.lost = flags & kLost, f.relocalised = flags & kRelocalised, f.new_keyframe = flags & kNewKeyframe;
-  f.one_way = flags & kOneWay, f.textureless = flags & kTextureless;
+  f.one_way = flags & kOneWay, f.textureless = flags & kTextureless, f.initial = flags & kInitial;
   if (!f.lost && f.keyframe < 0) r.fail("tracked frame " + std::to_string(f.id) + " without a keyframe");
   f.inlier_ratio = r.f64("frame inlier ratio");
   f.error = r.f64("frame error");

@@ -40,6 +40,8 @@ nlohmann::json run_summary(System& system, const RunReport& report, const std::o
   j["frames_read"] = report.read;
   j["tracked"] = tracked;
   j["keyframes"] = int(system.keyframes().size());
+  j["initialisation"] = system.initialisation();
+  j["initial_keyframes"] = system.initial_keyframes();
   j["one_way_frames"] = m.one_way_frames;
   j["one_way_marginalised"] = m.marginalised;
   j["lost"] = system.lost();

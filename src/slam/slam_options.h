@@ -25,6 +25,28 @@ struct KeyframeSelectionOptions {
   }
 };
 
+/// How the map starts (paper section V-C, "Initialization").
+struct InitialisationOptions {
+  /// "single": the first frame is the first keyframe, its depth the network's prediction (the
+  /// paper's default, which also starts a camera at rest); "multi": the first `frames` frames all
+  /// become keyframes and their graph is optimised before tracking starts (the paper's fallback
+  /// when the prediction cannot track the first motion); "auto": single, switching to multi when
+  /// `lost_frames` frames in a row are lost while the map still holds only its first keyframe.
+  std::string mode = "auto";
+  /// Keyframes of a multi-frame initialisation, the first included. 4 with the default 3
+  /// connections: every initial keyframe is connected to every other.
+  int frames = 4;
+  int lost_frames = 2;  ///< auto: lost frames in a row (before a second keyframe) that start multi-frame
+  int max_steps = 20;   ///< mapping steps on the initial graph before tracking starts (fewer when converged)
+  void visit(OptionsVisitor& v) {
+    v.field("mode", mode, "how the map starts: single, multi or auto (single, multi when the first frames are lost)");
+    v.field("frames", frames, "keyframes of a multi-frame initialisation, the first included", Range::between(2, 100));
+    v.field("lost_frames", lost_frames, "auto: lost frames in a row before a second keyframe that start multi-frame",
+            Range::between(1, 1000));
+    v.field("max_steps", max_steps, "mapping steps on the initial graph before tracking starts", Range::between(0, 10000));
+  }
+};
+
 struct MappingOptions {
   /// "pho", "pho+rep", "pho+geo", "all": the factors connecting keyframes. pho+rep by default:
   /// the reprojection factors widen the basin and cost little (docs/slam.md).
@@ -124,12 +146,14 @@ struct OutputOptions {
 };
 
 struct SlamOptions {
+  InitialisationOptions init;
   KeyframeSelectionOptions keyframes;
   MappingOptions mapping;
   FrontEndOptions front_end;
   OutputOptions output;
   LoopClosureOptions loops;
   void visit(OptionsVisitor& v) {
+    v.section("init", init, "how the map starts: one frame's prediction, or several frames optimised together");
     v.section("keyframes", keyframes, "keyframe selection");
     v.section("mapping", mapping, "the keyframe map: factors, schedule, one-way frames, local loops");
     v.section("front_end", front_end, "frame tracking: motion model, hypotheses, lost test");

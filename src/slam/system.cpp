@@ -42,6 +42,7 @@ System::System(const SystemConfig& config, const net::DepthNet& net, RunMode mod
       camera_(net.config().camera(0)),
       frame_levels_(std::max(config.tracker.levels, net.config().levels)),
       factor_set_(parse_factor_set(config.slam.mapping.factors)),
+      init_mode_(parse_init_mode(config.slam.init.mode)),
       tracker_(config.tracker),
       detector_(std::make_unique<Detector>(config.features.keypoints)),
       places_(config.slam.loops.enabled || config.slam.loops.relocalise_by_appearance
@@ -55,6 +56,13 @@ System::System(const SystemConfig& config, const net::DepthNet& net, RunMode mod
   if (config.tracker.levels < 1) throw UsageError("track.tracker.levels must be >= 1");
   if (config.slam.mapping.connections < 1) throw UsageError("slam.mapping.connections must be >= 1");
   if (mode_ == RunMode::kRealtime) mapping_thread_ = std::thread([this] { mapping_loop(); });
+}
+
+System::InitMode System::parse_init_mode(const std::string& mode) {
+  if (mode == "single") return InitMode::kSingle;
+  if (mode == "multi") return InitMode::kMulti;
+  if (mode == "auto") return InitMode::kAuto;
+  throw UsageError("slam.init.mode: '" + mode + "' is not one of single, multi, auto");
 }
 
 System::~System() {
@@ -120,7 +128,41 @@ void System::start_map(const std::shared_ptr<const SlamFrame>& frame, FrameRecor
   r.new_keyframe = true;
   r.inlier_ratio = 1;
   frames_since_keyframe_ = 0;
+  initialisation_ = "single";
+  initial_keyframes_ = 1;
+  if (init_mode_ == InitMode::kMulti) {
+    initialisation_ = "multi";
+    r.initial = true;
+    initial_keyframes_left_ = config_.slam.init.frames - 1;
+  }
   push({kf, nullptr, SE3d(), -1});
+}
+
+void System::add_initial_keyframe(const std::shared_ptr<const SlamFrame>& frame, const SE3d& T_wc, FrameRecord& r) {
+  auto kf = make_keyframe(frame, T_wc);
+  r.keyframe = kf->id();
+  r.T_kc = SE3d();
+  r.lost = false;
+  r.new_keyframe = true;
+  r.initial = true;
+  r.inlier_ratio = 1;
+  ++initial_keyframes_;
+  --initial_keyframes_left_;
+  frames_since_keyframe_ = 0;
+  tracked_since_one_way_ = 0;
+  velocity_.reset();  // the initial keyframes' poses are only starting points until optimised
+  Job job{kf, nullptr, T_wc, -1};
+  // The last one: the initial graph is optimised before tracking goes on (the paper's "before
+  // starting the system"), so that the next frames track against the optimised keyframes.
+  if (initial_keyframes_left_ == 0) job.converge_steps = config_.slam.init.max_steps;
+  push(job);
+  if (initial_keyframes_left_ == 0) wait_for_mapping();
+}
+
+void System::wait_for_mapping() {
+  if (!mapping_thread_.joinable()) return;  // offline: the caller's thread maps after add_frame
+  std::unique_lock<std::mutex> lock(queue_mutex_);
+  queue_cv_.wait(lock, [&] { return stop_ || (queue_.empty() && !job_running_); });
 }
 
 int System::closest_keyframe(const SE3d& T_wc, int also) const {
@@ -240,9 +282,27 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
   } else if (!last_tracked_) {  // after load_map
     relocalise_in_map(*frame, r);
     if (r.relocalised) ++relocalised_;
+  } else if (initial_keyframes_left_ > 0) {
+    // Multi-frame initialisation: tracked against the newest keyframe for a starting pose where
+    // that works, else at the newest keyframe's pose (the optimisation of the initial graph
+    // finds the motion).
+    FrameRecord t = r;
+    track(*frame, t);
+    add_initial_keyframe(frame, t.lost ? keyframes().back()->snapshot()->T_wk : world_pose(t), r);
   } else {
     track(*frame, r);
     if (r.relocalised) ++relocalised_;
+    // Auto: a first keyframe that the next frames cannot be tracked against (a prediction too far
+    // from the scene, a first frame unlike the rest) starts the multi-frame initialisation.
+    const bool one_keyframe = keyframes().size() == 1 && loaded_records_.empty() && !localize_;
+    lost_with_one_keyframe_ = r.lost && one_keyframe ? lost_with_one_keyframe_ + 1 : 0;
+    if (init_mode_ == InitMode::kAuto && one_keyframe && lost_with_one_keyframe_ >= config_.slam.init.lost_frames) {
+      initialisation_ = "multi";
+      for (FrameRecord& first : records_)  // the first keyframe is part of the initial graph
+        if (first.new_keyframe && first.keyframe == 0) first.initial = true;
+      initial_keyframes_left_ = config_.slam.init.frames - 1;
+      add_initial_keyframe(frame, keyframes().back()->snapshot()->T_wk, r);
+    }
   }
   const double track_ms = ms_since(t0);
   if (r.lost) {
@@ -312,6 +372,7 @@ void System::run_job(Job& job, int keyframe_iterations) {
     mapper_.add_keyframe(job.keyframe, job.T_wc, keyframe_iterations);
   else
     mapper_.add_one_way_frame(job.frame, job.T_wc, job.keyframe_id);
+  for (int s = 0; s < job.converge_steps && mapper_.busy(); ++s) mapper_.step(config_.slam.mapping.iterations_per_step);
   std::lock_guard<std::mutex> lock(timing_mutex_);
   timings_.mapping.push_back(ms_since(t0));
 }
@@ -342,6 +403,7 @@ void System::mapping_loop() {
       if (!queue_.empty()) {
         job = std::move(queue_.front());
         queue_.pop_front();
+        job_running_ = true;
       } else if (stop_) {
         return;
       }
@@ -349,6 +411,11 @@ void System::mapping_loop() {
     queue_cv_.notify_all();
     if (job) {
       run_job(*job, config_.slam.mapping.iterations_per_step);
+      {
+        std::lock_guard<std::mutex> lock(queue_mutex_);
+        job_running_ = false;
+      }
+      queue_cv_.notify_all();
     } else if (!mapper_.keyframes().empty()) {
       const auto t0 = StageClock::now();
       mapper_.step(config_.slam.mapping.iterations_per_step);

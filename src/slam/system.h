@@ -14,6 +14,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -65,6 +66,7 @@ struct FrameRecord {
   bool new_keyframe = false;  ///< this frame became keyframe `keyframe`
   bool one_way = false;       ///< handed to the mapper as a one-way frame
   bool textureless = false;   ///< too little image gradient to track (black, saturated, blank)
+  bool initial = false;       ///< one of the keyframes of a multi-frame initialisation
   double inlier_ratio = 0;
   double error = 0;
 };
@@ -122,6 +124,11 @@ class System {
   const StageTimings& timings() const { return timings_; }
   int lost() const { return lost_; }
   int relocalised() const { return relocalised_; }
+  /// How the map started: "single" (one frame's prediction), "multi" (slam.init), or "" before
+  /// the first keyframe and for a loaded map.
+  const std::string& initialisation() const { return initialisation_; }
+  /// Keyframes the initialisation made (1 for single-frame, slam.init.frames for multi-frame).
+  int initial_keyframes() const { return initial_keyframes_; }
 
  private:
   struct Job {
@@ -129,7 +136,10 @@ class System {
     std::shared_ptr<const SlamFrame> frame; ///< a one-way frame
     SE3d T_wc;
     int keyframe_id = -1;  ///< the one-way frame's keyframe
+    int converge_steps = 0;  ///< after the keyframe: mapping steps until converged, at most this many
   };
+  enum class InitMode { kSingle, kMulti, kAuto };
+  static InitMode parse_init_mode(const std::string& mode);  ///< throws UsageError naming the choices
   void start_map(const std::shared_ptr<const SlamFrame>& frame, FrameRecord& r);
   /// The first frame after load_map: relocalised against every keyframe (lost if none fits).
   void relocalise_in_map(const SlamFrame& frame, FrameRecord& r);
@@ -137,6 +147,11 @@ class System {
   /// alignment beats `best` (or `best` is lost) it replaces `best` and `snap`; returns its keyframe
   /// or −1.
   int relocalise_by_alignment(const SlamFrame& frame, TrackResult& best, std::shared_ptr<const TrackingSnapshot>& snap);
+  /// Makes `frame` a keyframe of the multi-frame initialisation, at `T_wc`; the last one has the
+  /// initial graph optimised before tracking goes on.
+  void add_initial_keyframe(const std::shared_ptr<const SlamFrame>& frame, const SE3d& T_wc, FrameRecord& r);
+  /// Realtime: blocks until the mapping thread has run every queued job (offline: returns at once).
+  void wait_for_mapping();
   std::shared_ptr<MapKeyframe> make_keyframe(const std::shared_ptr<const SlamFrame>& frame, const SE3d& T_wc);
   void track(const SlamFrame& frame, FrameRecord& r);
   /// The active window's keyframe closest to T_wc, or keyframe `also` (≥ 0) when that is closer.
@@ -154,6 +169,7 @@ class System {
   PinholeCamera camera_;
   int frame_levels_;
   unsigned factor_set_;  ///< parsed slam.mapping.factors
+  InitMode init_mode_;   ///< parsed slam.init.mode
   Tracker tracker_;
   struct Detector;
   std::unique_ptr<Detector> detector_;
@@ -168,6 +184,7 @@ class System {
   std::condition_variable queue_cv_;
   std::deque<Job> queue_;
   bool stop_ = false;
+  bool job_running_ = false;  ///< the mapping thread runs a job it took from the queue
   std::thread mapping_thread_;
   std::mutex timing_mutex_;
 
@@ -177,6 +194,10 @@ class System {
   int frames_since_keyframe_ = 0;
   int tracked_since_one_way_ = 0;
   int lost_ = 0, relocalised_ = 0;
+  std::string initialisation_;
+  int initial_keyframes_ = 0;
+  int initial_keyframes_left_ = 0;  ///< frames still to become keyframes of a multi-frame initialisation
+  int lost_with_one_keyframe_ = 0;  ///< auto: frames lost in a row while the map holds one keyframe
   StageTimings timings_;
   // From load_map.
   bool localize_ = false;

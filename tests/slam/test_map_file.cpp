@@ -81,6 +81,7 @@ MapState tiny_map() {
     r.keyframe = f == 2 ? 1 : 0;
     r.T_kc = SE3d::exp((SE3d::Tangent() << 0.01 * f, 0, 0, 0, 0.01, 0).finished());
     r.new_keyframe = f == 0;
+    r.initial = f == 0;
     r.inlier_ratio = 0.9;
     r.error = 0.01;
     m.records.push_back(r);
@@ -146,6 +147,7 @@ TEST(MapFile, RoundTripsEveryField) {
   }
   ASSERT_EQ(r.records.size(), 4u);
   EXPECT_TRUE(r.records[3].lost && r.records[3].textureless);
+  EXPECT_TRUE(r.records[0].initial && !r.records[1].initial);
   EXPECT_EQ(r.records[2].keyframe, 1);
   ASSERT_EQ(r.pairs.size(), 1u);
   EXPECT_TRUE(r.pairs[0].reprojection);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "eval/ate.h"
@@ -127,8 +128,9 @@ TEST(System, OutputsAreReadableByIo) {
 /// Feeds n frames through an offline system; `transform(i)` decides what the i-th frame is: nullopt
 /// for frame i of `seq` as read, or (index of the frame whose timestamp it takes, image).
 template <typename Transform>
-std::unique_ptr<System> feed(const Sequence& seq, int n, Transform transform) {
-  auto system = std::make_unique<System>(test::test_config(), test::shipped_network(), RunMode::kOffline);
+std::unique_ptr<System> feed(const Sequence& seq, int n, Transform transform,
+                             const SystemConfig& config = test::test_config()) {
+  auto system = std::make_unique<System>(config, test::shipped_network(), RunMode::kOffline);
   const FramePipeline pipeline(seq.calibration().colour, system->camera(), system->frame_levels());
   for (int i = 0; i < n; ++i) {
     const std::optional<std::pair<int, ImageRgb8>> f = transform(i);
@@ -221,6 +223,100 @@ TEST(System, AJumpBackRecoversWithinAFewFrames) {
     const int before = 2 + (i - 45);
     EXPECT_LT((pose_of.at(i).translation() - pose_of.at(before).translation()).norm(), 0.06) << i;
   }
+}
+
+/// ATE (Sim3) of the tracked records from `first` on against the sequence's ground truth, where
+/// record i shows frame i of `seq` (feed() gives the records their own timestamps).
+double ate_from(const System& system, const Sequence& seq, int first) {
+  Trajectory gt, est;
+  const Trajectory t = system.trajectory();
+  std::size_t k = 0;
+  const auto& rec = system.records();
+  for (int i = 0; i < int(rec.size()); ++i) {
+    if (rec[i].lost) continue;
+    if (i >= first) {
+      gt.push_back({double(i), *seq.info(std::size_t(i)).T_wc});
+      est.push_back({double(i), t[k].T_wc});
+    }
+    ++k;
+  }
+  EvalOptions o;
+  o.alignment = "sim3";
+  return evaluate_ate(gt, est, o).error.rmse;
+}
+
+TEST(System, MultiFrameInitialisationOptimisesTheFirstFramesTogether) {
+  const auto seq = open_sequence(test::generated_sequence("office", "loop", kFrames, 11), IoOptions());
+  SystemConfig config = test::test_config();
+  config.slam.init.mode = "multi";
+  auto system = feed(*seq, 40, [](int) { return std::optional<std::pair<int, ImageRgb8>>(); }, config);
+  EXPECT_EQ(system->initialisation(), "multi");
+  EXPECT_EQ(system->initial_keyframes(), 4);
+  const auto& rec = system->records();
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_TRUE(rec[i].new_keyframe && rec[i].initial) << i;
+    EXPECT_EQ(rec[i].keyframe, i);
+  }
+  EXPECT_FALSE(rec[4].initial);
+  EXPECT_EQ(system->lost(), 0);
+  // The first keyframes see each other: every pair of them is connected.
+  std::set<std::pair<int, int>> initial_pairs;
+  for (const GraphEdge& e : system->edges())
+    if (e.kind == EdgeKind::kPhotometric && e.i < 4 && e.j < 4) initial_pairs.insert(std::minmax(e.i, e.j));
+  EXPECT_EQ(initial_pairs.size(), 6u);
+  EXPECT_LT(ate_from(*system, *seq, 0), 0.02);
+}
+
+TEST(System, MultiFrameInitialisationInRealtimeModeWaitsForTheInitialGraph) {
+  // The caller's thread waits once for the mapping thread to optimise the initial graph, then
+  // tracks against its keyframes (a wrong wait would deadlock or track against unoptimised poses).
+  const std::string folder = test::generated_sequence("office", "loop", kFrames, 11);
+  SystemConfig config = test::test_config();
+  config.slam.init.mode = "multi";
+  SystemRun r = run_system(folder, config, RunMode::kRealtime, 30);
+  EXPECT_EQ(r.system->initialisation(), "multi");
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(r.system->records()[i].initial) << i;
+  EXPECT_EQ(r.system->lost(), 0);
+  const RunEvaluation ev = evaluate_run(*r.seq, *r.pipeline, *r.system, EvalOptions());
+  EXPECT_LT(ev.ate_sim3_rmse_m, 0.02);
+}
+
+TEST(System, AFirstFrameTheNextCannotBeTrackedAgainstStartsAMultiFrameInitialisation) {
+  // The first image is garbage (noise, as a camera driver's garbled first frame): nothing after it
+  // can be tracked against the single-frame start. (A first image of another room is no test of
+  // this: tracking against it "converges" with 83 % inliers and the next keyframe heals the map.)
+  const auto seq = open_sequence(test::generated_sequence("office", "loop", kFrames, 11), IoOptions());
+  ImageRgb8 noise(320, 240);
+  std::uint32_t state = 12345;
+  for (int y = 0; y < noise.height(); ++y)
+    for (int x = 0; x < noise.width(); ++x) {
+      state = state * 1664525u + 1013904223u;  // a fixed LCG: the same image every run
+      const auto v = std::uint8_t(state >> 24);
+      noise(x, y) = Rgb8{v, v, v};
+    }
+  auto transform = [&](int i) -> std::optional<std::pair<int, ImageRgb8>> {
+    if (i == 0) return std::make_pair(0, noise);
+    return std::nullopt;
+  };
+  SystemConfig single = test::test_config();
+  single.slam.init.mode = "single";
+  auto a = feed(*seq, 30, transform, single);
+  EXPECT_EQ(a->initialisation(), "single");
+  EXPECT_GE(a->lost(), 25);  // without the fallback the run is lost
+
+  SystemConfig automatic = test::test_config();
+  ASSERT_EQ(automatic.slam.init.mode, "auto");  // the default
+  auto b = feed(*seq, 30, transform, automatic);
+  EXPECT_EQ(b->initialisation(), "multi");
+  EXPECT_EQ(b->initial_keyframes(), 4);
+  const auto& rec = b->records();
+  // Frames 1 and 2 are lost against the first keyframe; frame 2 starts the initial graph.
+  EXPECT_TRUE(rec[1].lost);
+  EXPECT_TRUE(rec[2].initial && rec[2].new_keyframe);
+  for (int i = 2; i < 30; ++i) EXPECT_FALSE(rec[i].lost) << i;
+  EXPECT_EQ(b->lost(), 1);
+  // The frames after the start are mapped consistently (the noise frame left out).
+  EXPECT_LT(ate_from(*b, *seq, 2), 0.02);
 }
 
 }  // namespace
