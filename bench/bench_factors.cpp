@@ -95,6 +95,7 @@ void BM_PhotometricLinearize(benchmark::State& state) {
   PhotometricOptions o;
   o.threads = int(state.range(1));
   o.min_pixels_per_thread = 1;  // exactly `threads` threads at every level (the default uses 1 below level 0)
+  o.pixel_share = state.range(2) / 100.0;
   const PhotometricFactor f(Key::keyframe_pose(0), Key::keyframe_code(0), Key::keyframe_pose(1), d.i, d.j,
                             int(state.range(0)), o);
   const int used = f.valid_pixels(d.values);
@@ -102,8 +103,8 @@ void BM_PhotometricLinearize(benchmark::State& state) {
   state.counters["pixels"] = used;
 }
 BENCHMARK(BM_PhotometricLinearize)
-    ->ArgsProduct({{0, 1, 2}, {1, 2}})
-    ->ArgNames({"level", "threads"})
+    ->ArgsProduct({{0, 1, 2}, {1, 2}, {100, 35}})
+    ->ArgNames({"level", "threads", "pixel_percent"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

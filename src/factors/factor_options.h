@@ -19,6 +19,11 @@ struct PhotometricOptions {
   /// splitting saves below level 0 (docs/factors.md).
   int min_pixels_per_thread = 16384;
   int block_size = 96;  ///< pixels per Jacobian block for the blockᵀ·block rank update
+  /// Share of keyframe i's pixels that carry residuals: those with the largest image gradient
+  /// (1: every pixel, the paper's dense factor). Pixels without gradient add almost nothing to H
+  /// and g but cost as much as the others. 0.35: twice as fast a system, TUM clip ATE 16.1 →
+  /// 14.0 mm, generated loops 0–46 % worse (docs/slam.md, "Pixel share").
+  double pixel_share = 0.35;
 
   void visit(OptionsVisitor& v) {
     v.field("huber_delta", huber_delta, "Huber threshold on intensity residuals [0..1]", Range::above(0));
@@ -31,6 +36,8 @@ struct PhotometricOptions {
     v.field("threads", threads, "worker threads over pixels, >= 1", Range::threads());
     v.field("min_pixels_per_thread", min_pixels_per_thread, "use at most (pixels / this) threads, >= 1", Range::at_least(1));
     v.field("block_size", block_size, "pixels per Jacobian block in the Hessian accumulation, >= 1", Range::between(1, 1048576));
+    v.field("pixel_share", pixel_share, "share of keyframe i's pixels used, largest gradient first (1: all)",
+            Range::above_up_to(0, 1));
   }
   /// The threads used for a level of `pixels` pixels.
   int threads_for(int pixels) const {

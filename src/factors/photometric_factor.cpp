@@ -65,6 +65,19 @@ PhotometricFactor::PhotometricFactor(Key pose_i, Key code_i, Key pose_j, std::sh
     throw std::invalid_argument("PhotometricFactor: level " + std::to_string(level) + " missing");
   if (!i_->has_depth()) throw std::invalid_argument("PhotometricFactor: keyframe i has no depth");
   const KeyframeLevel& li = i_->level(level);
+  if (options_.pixel_share < 1) {
+    // The pixels with the largest gradient magnitude of I_i (ties broken by index: deterministic).
+    const int count = li.width() * li.height();
+    std::vector<float> g2(static_cast<std::size_t>(count));
+    for (int k = 0; k < count; ++k) g2[k] = li.gx.data()[k] * li.gx.data()[k] + li.gy.data()[k] * li.gy.data()[k];
+    pixels_.resize(static_cast<std::size_t>(count));
+    for (int k = 0; k < count; ++k) pixels_[k] = k;
+    const int keep = std::max(1, int(std::ceil(options_.pixel_share * count)));
+    std::nth_element(pixels_.begin(), pixels_.begin() + (keep - 1), pixels_.end(),
+                     [&](int a, int b) { return g2[a] > g2[b] || (g2[a] == g2[b] && a < b); });
+    pixels_.resize(static_cast<std::size_t>(keep));
+    std::sort(pixels_.begin(), pixels_.end());  // memory order
+  }
   if (options_.uncertainty_power > 0 && li.has_uncertainty()) {
     // Relative confidence (b̄/b)^n with b̄ the geometric mean of b over the level: fixed per pixel,
     // so error() stays a function of the variables alone and its gradient is exact.
@@ -87,12 +100,13 @@ PhotometricFactor::PhotometricFactor(Key pose_i, Key code_i, Key pose_j, std::sh
 LinearFactor PhotometricFactor::linearize(const Values& values) const {
   LinearFactor lf = zero_linear_factor(values);
   const PhotometricSetup<float> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
-  const int C = s.C, count = s.li.width() * s.li.height();
+  const int C = s.C, count = used_pixels();
   const HuberKernel huber{options_.huber_delta};
   const float inv_var = float(1.0 / (options_.sigma * options_.sigma));
   const float* weights = weights_.empty() ? nullptr : weights_.data();
   const DenseSystem sys = accumulate_dense(
-      count, 6 + C, options_.threads_for(count), options_.block_size, [&](int idx, float* a, float* b, double* error) {
+      count, 6 + C, options_.threads_for(count), options_.block_size, [&](int k, float* a, float* b, double* error) {
+        const int idx = pixel(k);
         DepthWarp<float>::Point pt;
         float r, gu, gv;
         if (!s.residual(idx, &pt, &r, &gu, &gv)) return false;
@@ -118,13 +132,14 @@ LinearFactor PhotometricFactor::linearize(const Values& values) const {
 
 double PhotometricFactor::error(const Values& values) const {
   const PhotometricSetup<double> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
-  const int count = s.li.width() * s.li.height();
+  const int count = used_pixels();
   const HuberKernel huber{options_.huber_delta};
   const double inv_var = 1.0 / (options_.sigma * options_.sigma);
   double error = 0;
   const int threads = std::max(1, options_.threads_for(count));
 #pragma omp parallel for num_threads(threads) if (threads > 1) reduction(+ : error) schedule(static)
-  for (int idx = 0; idx < count; ++idx) {
+  for (int k = 0; k < count; ++k) {
+    const int idx = pixel(k);
     DepthWarp<double>::Point pt;
     double r;
     if (!s.residual(idx, &pt, &r, nullptr, nullptr)) continue;
@@ -137,7 +152,8 @@ Eigen::VectorXd PhotometricFactor::whitened_residuals(const Values& values) cons
   const PhotometricSetup<double> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
   const int count = s.li.width() * s.li.height();
   Eigen::VectorXd out = Eigen::VectorXd::Zero(count);
-  for (int idx = 0; idx < count; ++idx) {
+  for (int k = 0; k < used_pixels(); ++k) {
+    const int idx = pixel(k);
     DepthWarp<double>::Point pt;
     double r;
     if (!s.residual(idx, &pt, &r, nullptr, nullptr)) continue;
@@ -148,12 +164,11 @@ Eigen::VectorXd PhotometricFactor::whitened_residuals(const Values& values) cons
 
 int PhotometricFactor::valid_pixels(const Values& values) const {
   const PhotometricSetup<double> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
-  const int count = s.li.width() * s.li.height();
   int n = 0;
-  for (int idx = 0; idx < count; ++idx) {
+  for (int k = 0; k < used_pixels(); ++k) {
     DepthWarp<double>::Point pt;
     double r;
-    n += s.residual(idx, &pt, &r, nullptr, nullptr);
+    n += s.residual(pixel(k), &pt, &r, nullptr, nullptr);
   }
   return n;
 }

@@ -29,7 +29,8 @@ class PhotometricFactor : public Factor {
   LinearFactor linearize(const Values& values) const override;
   double error(const Values& values) const override;
 
-  /// The whitened residuals √wₓ·r(x)/σ of every pixel of i's level (row-major, 0 where skipped), in
+  /// The whitened residuals √wₓ·r(x)/σ of every pixel of i's level (row-major, 0 where skipped or
+  /// not among the used pixels), in
   /// double precision; without the robust kernel (for derivative tests: H = JᵀJ of these where
   /// every residual is inside the Huber threshold).
   Eigen::VectorXd whitened_residuals(const Values& values) const;
@@ -45,6 +46,10 @@ class PhotometricFactor : public Factor {
   int level_;
   PhotometricOptions options_;
   std::vector<float> weights_;  ///< per-pixel uncertainty weight; empty: all 1
+  std::vector<int> pixels_;     ///< the pixels used (options.pixel_share < 1); empty: every pixel
+
+  int used_pixels() const { return pixels_.empty() ? i_->level(level_).width() * i_->level(level_).height() : int(pixels_.size()); }
+  int pixel(int k) const { return pixels_.empty() ? k : pixels_[std::size_t(k)]; }
 };
 
 }  // namespace df

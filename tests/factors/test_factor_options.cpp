@@ -30,11 +30,11 @@ TEST(FactorOptions, EveryFieldIsVisitedOnce) {
   FactorOptions o;
   ListingVisitor v;
   o.visit(v);
-  for (const char* name : {"photometric.huber_delta", "photometric.threads", "photometric.uncertainty_power",
+  for (const char* name : {"photometric.huber_delta", "photometric.threads", "photometric.uncertainty_power", "photometric.pixel_share",
                            "geometric.samples", "geometric.resample", "geometric.seed", "reprojection.cauchy_scale",
                            "code_prior.sigma", "pose_prior.sigma_rotation"})
     EXPECT_EQ(v.names.count(name), 1u) << name;
-  EXPECT_EQ(v.names.size(), 20u);
+  EXPECT_EQ(v.names.size(), 21u);
 }
 
 TEST(FactorOptions, DefaultsAreTheDocumentedOnes) {
@@ -42,6 +42,7 @@ TEST(FactorOptions, DefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(o.photometric.threads, 2);
   EXPECT_EQ(o.photometric.uncertainty_power, 0);
   EXPECT_DOUBLE_EQ(o.photometric.huber_delta, 0.1);
+  EXPECT_DOUBLE_EQ(o.photometric.pixel_share, 0.35);
   EXPECT_EQ(o.geometric.samples, 1000);
   EXPECT_FALSE(o.geometric.resample);
   EXPECT_DOUBLE_EQ(o.code_prior.sigma, 1.0);

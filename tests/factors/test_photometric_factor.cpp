@@ -2,6 +2,9 @@
 // for every key, in the Huber's quadratic and robust regions; threads and uncertainty weights.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "factor_test_util.h"
 #include "factors/photometric_factor.h"
 
@@ -33,6 +36,7 @@ PhotometricOptions exact_options(double huber) {
   PhotometricOptions o;
   o.exact_image_gradient = true;  // the derivative of the interpolant error() samples
   o.huber_delta = huber;
+  o.pixel_share = 1;  // every pixel: the checks cover the whole image (a share has its own test)
   return o;
 }
 
@@ -79,6 +83,7 @@ TEST(PhotometricFactor, SampledImageGradientIsCloseToTheExactOne) {
   const PhotometricSetup s = make_setup(8);
   PhotometricOptions o;
   o.huber_delta = 10;
+  o.pixel_share = 1;
   const PhotometricFactor sampled(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, o);
   const PhotometricFactor exact(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, exact_options(10.0));
   const Eigen::MatrixXd H0 = sampled.linearize(s.values).H, H1 = exact.linearize(s.values).H;
@@ -112,6 +117,33 @@ TEST(PhotometricFactor, UncertaintyWeightsKeepTheGradientExact) {
   EXPECT_TRUE(check.ok(1e-3)) << check.report;
   const PhotometricFactor plain(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, exact_options(0.05));
   EXPECT_NE(weighted.error(s.values), plain.error(s.values));
+}
+
+TEST(PhotometricFactor, APixelShareUsesTheLargestGradientsAndKeepsTheGradientExact) {
+  const PhotometricSetup s = make_setup(13);
+  PhotometricOptions o = exact_options(0.05);
+  o.pixel_share = 0.25;
+  const PhotometricFactor part(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, o);
+  const PhotometricFactor all(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, exact_options(0.05));
+  const int n_all = all.valid_pixels(s.values), n_part = part.valid_pixels(s.values);
+  EXPECT_LE(n_part, int(std::ceil(0.25 * 48 * 36)));
+  EXPECT_GT(n_part, n_all / 8);
+  const auto check = numerical::check_gradient(part, s.values, 1e-7);
+  EXPECT_TRUE(check.ok(1e-3)) << check.report;
+  // The used pixels are those of largest |∇I_i|: every unused pixel's residual is 0 in the
+  // whitened residuals, and the smallest used gradient is at least the largest unused one.
+  const Eigen::VectorXd r = part.whitened_residuals(s.values);
+  const KeyframeLevel& li = s.i->level(0);
+  double min_used = 1e300, max_unused = 0;
+  const Eigen::VectorXd r_all = all.whitened_residuals(s.values);
+  for (int k = 0; k < int(r.size()); ++k) {
+    const double g = std::hypot(li.gx.data()[k], li.gy.data()[k]);
+    if (r[k] != 0) min_used = std::min(min_used, g);
+    else if (r_all[k] != 0) max_unused = std::max(max_unused, g);
+  }
+  EXPECT_GE(min_used, max_unused);
+  // Same linear model as the dense factor restricted to those pixels: H and error are smaller.
+  EXPECT_LT(part.error(s.values), all.error(s.values));
 }
 
 TEST(PhotometricFactor, PixelsWarpedOutsideJAreSkipped) {

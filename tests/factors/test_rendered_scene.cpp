@@ -55,6 +55,7 @@ double rms_of_valid(const Eigen::VectorXd& r, int* count) {
 
 TEST_F(RenderedScene, PhotometricResidualVanishesAtTheTruth) {
   PhotometricOptions o;
+  o.pixel_share = 1;  // every pixel of the view
   const PhotometricFactor f(Key::keyframe_pose(0), Key::keyframe_code(0), Key::keyframe_pose(1), views_->keyframes[0],
                             views_->keyframes[1], 0, o);
   int n = 0;
