@@ -1,11 +1,13 @@
 // `dfslam bench SUITE.yaml --out DIR [--force] [--repeat N] [--data-root DIR]`: the evaluation
 // suite (apps/bench/): every sequence × configuration through `dfslam run --eval`, then the
-// paper's tables in DIR/results.md and the numbers in DIR/results.json (docs/bench.md).
+// paper's tables in DIR/results.md and the numbers in DIR/results.json (docs/bench.md). Exits
+// with status 1 when a run failed or one of the suite's regression bounds is violated.
 // `dfslam bench compare OLD/results.json NEW/results.json`: what got better or worse beyond noise.
 #include <cstdio>
 #include <memory>
 
 #include "apps/bench/bench_runner.h"
+#include "apps/bench/bounds.h"
 #include "apps/bench/compare.h"
 #include "apps/bench/suite.h"
 #include "apps/commands.h"
@@ -82,7 +84,18 @@ void run_bench_command(Context& ctx, const BenchArgs& a) {
   }
   std::printf("wrote %s/results.md and results.json: %d runs ok, %d failed, %d not present (data absent)\n",
               a.out.c_str(), ok, failed, absent);
-  if (failed > 0) throw InputError(a.suite, std::to_string(failed) + " run(s) failed; see " + a.out + "/results.md");
+  const int violated = bench::violated_bounds(results["bounds"]);
+  if (!results["bounds"].empty())
+    std::printf("regression bounds: %zu checks, %d violated\n", results["bounds"].size(), violated);
+  for (const auto& c : results["bounds"])
+    if (c["pass"] == false) std::printf("%s\n", bench::violation_line(c, a.suite).c_str());
+  // A failed run or a violated bound is a failure of the system, not of the command: status 1.
+  if (failed > 0 || violated > 0) {
+    std::string what;
+    if (failed > 0) what = std::to_string(failed) + " run(s) failed";
+    if (violated > 0) what += (what.empty() ? "" : ", ") + std::to_string(violated) + " regression bound(s) violated";
+    throw InputError(a.suite, what + "; see " + a.out + "/results.md");
+  }
 }
 
 void run_compare_command(const CompareArgs& a) {

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "apps/bench/bar_plot.h"
+#include "apps/bench/bounds.h"
 #include "apps/bench/metrics.h"
 #include "apps/bench/results_tables.h"
 #include "core/error.h"
@@ -230,6 +231,7 @@ json run_bench(const Suite& suite, const BenchOptions& o, const RunFn& run) {
         write_results(results, o);
       }
   }
+  results["bounds"] = check_bounds(suite.bounds, results);
   write_plots(suite, results, sources, o);
   write_results(results, o);
   return results;

@@ -2,7 +2,8 @@
 // Runs a suite: prepares DIR (DIR/sequences for generated sequences, DIR/runs/SEQ/CONFIG/rK for
 // each run's `dfslam run` outputs), runs every sequence × configuration `repeat` times one after
 // the other, and writes DIR/results.json, DIR/results.md and DIR/plots/ after every run, so an
-// interrupted suite leaves the results so far.
+// interrupted suite leaves the results so far. The suite's regression bounds are checked once
+// the runs are done (results.json "bounds", bounds.h).
 //
 // DIR must not exist, or (with force) must be an earlier bench output (it holds .dfslam-bench):
 // then everything but DIR/sequences is removed, and generated sequences whose spec and generator

@@ -1,27 +1,47 @@
 #include "apps/bench/metrics.h"
 
 #include <algorithm>
+#include <iterator>
 
 namespace df::bench {
+
+namespace {
+constexpr const char* kRunKeys[] = {"fps", "wall_s", "frames", "keyframes", "lost", "dropped"};
+constexpr const char* kEvalKeys[] = {"ate_scale", "rpe_trans_rmse_m", "rpe_rot_rmse_deg", "depth_absrel",
+                                     "depth_pc110"};
+constexpr const char* kStages[] = {"rectify", "track", "network", "mapping", "features"};
+}  // namespace
 
 Metrics metrics_from_summary(const nlohmann::json& s) {
   Metrics m;
   auto take = [&](const nlohmann::json& j, const char* key, const std::string& name) {
     if (j.contains(key) && j[key].is_number()) m[name] = j[key].get<double>();
   };
-  for (const char* k : {"fps", "wall_s", "frames", "keyframes", "lost", "dropped"}) take(s, k, k);
+  for (const char* k : kRunKeys) take(s, k, k);
   if (s.contains("eval")) {
     const auto& e = s["eval"];
     take(e, "ate_sim3_rmse_m", "ate_rmse_m");
-    for (const char* k : {"ate_scale", "rpe_trans_rmse_m", "rpe_rot_rmse_deg", "depth_absrel", "depth_pc110"}) take(e, k, k);
+    for (const char* k : kEvalKeys) take(e, k, k);
   }
   if (s.contains("timing_ms"))
-    for (const char* stage : {"rectify", "track", "network", "mapping", "features"})
+    for (const char* stage : kStages)
       if (s["timing_ms"].contains(stage)) {
         take(s["timing_ms"][stage], "median", std::string(stage) + "_ms_median");
         take(s["timing_ms"][stage], "p95", std::string(stage) + "_ms_p95");
       }
   return m;
+}
+
+const std::vector<std::string>& metric_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n(std::begin(kRunKeys), std::end(kRunKeys));
+    n.push_back("ate_rmse_m");
+    n.insert(n.end(), std::begin(kEvalKeys), std::end(kEvalKeys));
+    for (const char* stage : kStages)
+      for (const char* what : {"_ms_median", "_ms_p95"}) n.push_back(std::string(stage) + what);
+    return n;
+  }();
+  return names;
 }
 
 namespace {

@@ -15,6 +15,8 @@ using Metrics = std::map<std::string, double>;
 /// fraction), fps, wall_s, frames, keyframes, lost, dropped, and <stage>_ms_median / _p95 for
 /// rectify, track, network, mapping, features. Metrics absent from the summary are left out.
 Metrics metrics_from_summary(const nlohmann::json& summary);
+/// Every name metrics_from_summary can give (what a suite's `bounds:` may name), in that order.
+const std::vector<std::string>& metric_names();
 
 /// Per metric present in every repeat: the median over repeats.
 Metrics median_over_repeats(const std::vector<Metrics>& repeats);

@@ -122,6 +122,32 @@ std::string timing_table(const json& r) {
   return t;
 }
 
+std::string bounds_table(const json& r) {
+  if (!r.contains("bounds") || r["bounds"].empty()) return "";
+  int pass = 0, violated = 0, skipped = 0;
+  std::string rows;
+  for (const json& c : r["bounds"]) {
+    const std::string status = c.value("status", "");
+    std::string result = "not present";
+    if (c.at("pass") == true) result = "pass", ++pass;
+    if (c.at("pass") == false) {
+      result = status == "checked"      ? "**violated**"
+               : status == "failed run" ? "**violated** (run failed)"
+                                        : "**violated** (no value)";
+      ++violated;
+    }
+    if (c.at("pass").is_null()) ++skipped;
+    const std::string value = c.at("value").is_number() ? fmt(c["value"].get<double>(), "%.4g") : "—";
+    rows += "| " + c.at("sequence").get<std::string>() + " | " + c.at("configuration").get<std::string>() + " | " +
+            c.at("metric").get<std::string>() + " | " + (c.at("kind") == "max" ? "≤ " : "≥ ") +
+            fmt(c.at("limit").get<double>(), "%.4g") + " | " + value + " | " + result + " |\n";
+  }
+  return "## Regression bounds\n\nThe suite's `bounds:` against each run's median, in results.json's units (pc110 as a "
+         "fraction): " + std::to_string(pass) + " pass, " + std::to_string(violated) + " violated, " +
+         std::to_string(skipped) + " not checked (data not present).\n\n"
+         "| Sequence | Configuration | Metric | Bound | Value | Result |\n|---|---|---|---|---|---|\n" + rows;
+}
+
 std::string results_markdown(const json& r) {
   std::string md = "# Benchmark `" + r.value("suite", std::string("?")) + "`\n\nSuite file `" +
                    r.value("suite_file", std::string("?")) + "`, " + std::to_string(r.value("repeat", 1)) +
@@ -137,6 +163,7 @@ std::string results_markdown(const json& r) {
                 ": " + run.value("detail", "") + "\n";
   if (!missing.empty()) md += "## Not present\n\n" + missing + "\nSee docs/bench.md for where the datasets come from.\n\n";
   if (!failed.empty()) md += "## Failed runs\n\n" + failed + "\n";
+  if (const std::string b = bounds_table(r); !b.empty()) md += b + "\n";
   md += ablation_table(r) + "\n" + depth_table(r) + "\n" + trajectory_table(r) + "\n" + timing_table(r) + "\n";
   md += "## Plots\n\n![ATE per sequence](plots/ate.png)\n\n";
   for (const json& seq : r.at("sequences"))

@@ -8,7 +8,8 @@
 //   sequences [{name, source: synth|dataset, path, paper, hz, present}],
 //   configurations [{name, factors, connections, realtime, options}],
 //   runs [{sequence, configuration, status: ok|failed|not present, detail, outputs [dir],
-//          repeats [metrics], value {metric: median}, spread {metric: max-min}}]
+//          repeats [metrics], value {metric: median}, spread {metric: max-min}}],
+//   bounds [regression bound checks, apps/bench/bounds.h; absent until the runs are done]
 // (metrics: apps/bench/metrics.h).
 #include <nlohmann/json.hpp>
 #include <string>
@@ -19,6 +20,8 @@ std::string ablation_table(const nlohmann::json& results);    ///< Table I
 std::string depth_table(const nlohmann::json& results);       ///< Table II
 std::string trajectory_table(const nlohmann::json& results);  ///< Table III
 std::string timing_table(const nlohmann::json& results);
+/// "Regression bounds": every check of results["bounds"] ("" when there are none).
+std::string bounds_table(const nlohmann::json& results);
 /// The whole results.md.
 std::string results_markdown(const nlohmann::json& results);
 

@@ -2,9 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
+#include "apps/bench/metrics.h"
 #include "apps/bench/published.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -127,11 +130,40 @@ class Parser {
     return c;
   }
 
+  SuiteBound bound(const YAML::Node& n, int index, const std::set<std::string>& sequences,
+                   const std::set<std::string>& configurations) const {
+    const std::string where = "bounds[" + std::to_string(index) + "]";
+    only_keys(n, {"metric", "max", "min", "sequence", "configuration"}, where);
+    SuiteBound b;
+    b.line = line_of(n);
+    b.metric = get<std::string>(n, "metric", where, "");
+    if (b.metric.empty()) fail(n, where + ".metric", "every bound needs a metric");
+    const auto& known = metric_names();
+    if (std::find(known.begin(), known.end(), b.metric) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      fail(n["metric"], where + ".metric", "unknown metric '" + b.metric + "' (expected one of: " + list + ")");
+    }
+    const bool has_max = n["max"].IsDefined(), has_min = n["min"].IsDefined();
+    if (has_max == has_min) fail(n, where, "a bound on '" + b.metric + "' needs exactly one of 'max:' and 'min:'");
+    b.is_max = has_max;
+    const char* key = has_max ? "max" : "min";
+    b.limit = get<double>(n, key, where, std::nan(""));
+    if (!std::isfinite(b.limit)) fail(n[key], where + "." + key, "must be a finite number");
+    b.sequence = get<std::string>(n, "sequence", where, "");
+    if (n["sequence"].IsDefined() && !sequences.count(b.sequence))
+      fail(n["sequence"], where + ".sequence", "no sequence named '" + b.sequence + "'");
+    b.configuration = get<std::string>(n, "configuration", where, "");
+    if (n["configuration"].IsDefined() && !configurations.count(b.configuration))
+      fail(n["configuration"], where + ".configuration", "no configuration named '" + b.configuration + "'");
+    return b;
+  }
+
   Suite suite(const YAML::Node& root, const std::string& data_root_override) const {
     Suite s;
     s.file = file_;
     if (!root.IsDefined() || root.IsNull()) throw InputError(file_, "is empty");
-    only_keys(root, {"name", "description", "data_root", "tables", "sequences", "configurations"}, "suite");
+    only_keys(root, {"name", "description", "data_root", "tables", "sequences", "configurations", "bounds"}, "suite");
     s.name = get<std::string>(root, "name", "suite", fs::path(file_).stem().string());
     s.data_root = data_root_override.empty() ? get<std::string>(root, "data_root", "suite", "") : data_root_override;
     const YAML::Node seqs = root["sequences"], cfgs = root["configurations"];
@@ -139,18 +171,19 @@ class Parser {
       fail(seqs.IsDefined() ? seqs : root, "sequences", "a suite needs a non-empty list 'sequences:'");
     if (!cfgs.IsDefined() || !cfgs.IsSequence() || cfgs.size() == 0)
       fail(cfgs.IsDefined() ? cfgs : root, "configurations", "a suite needs a non-empty list 'configurations:'");
-    std::set<std::string> names;
+    std::set<std::string> sequence_names, config_names;
     for (std::size_t i = 0; i < seqs.size(); ++i) {
       SuiteSequence q = sequence(seqs[i], static_cast<int>(i));
-      if (!names.insert(q.name).second) fail(seqs[i]["name"], "sequences", "a second sequence named '" + q.name + "'");
+      if (!sequence_names.insert(q.name).second)
+        fail(seqs[i]["name"], "sequences", "a second sequence named '" + q.name + "'");
       if (!q.generated && !s.data_root.empty() && fs::path(q.path).is_relative())
         q.path = (fs::path(s.data_root) / q.path).lexically_normal().string();
       s.sequences.push_back(std::move(q));
     }
-    names.clear();
     for (std::size_t i = 0; i < cfgs.size(); ++i) {
       SuiteConfiguration c = configuration(cfgs[i], static_cast<int>(i));
-      if (!names.insert(c.name).second) fail(cfgs[i]["name"], "configurations", "a second configuration named '" + c.name + "'");
+      if (!config_names.insert(c.name).second)
+        fail(cfgs[i]["name"], "configurations", "a second configuration named '" + c.name + "'");
       s.configurations.push_back(std::move(c));
     }
     s.depth_configuration = s.trajectory_configuration = s.configurations.front().name;
@@ -160,8 +193,16 @@ class Parser {
       for (auto [key, target] : {std::pair{"depth", &s.depth_configuration}, {"trajectory", &s.trajectory_configuration}}) {
         if (!t[key].IsDefined()) continue;
         *target = get<std::string>(t, key, "tables", "");
-        if (!names.count(*target)) fail(t[key], std::string("tables.") + key, "no configuration named '" + *target + "'");
+        if (!config_names.count(*target))
+          fail(t[key], std::string("tables.") + key, "no configuration named '" + *target + "'");
       }
+    }
+    if (root["bounds"].IsDefined()) {
+      const YAML::Node bs = root["bounds"];
+      if (!bs.IsSequence())
+        fail(bs, "bounds", "must be a list of {metric:, max: or min:, [sequence:], [configuration:]}");
+      for (std::size_t i = 0; i < bs.size(); ++i)
+        s.bounds.push_back(bound(bs[i], static_cast<int>(i), sequence_names, config_names));
     }
     return s;
   }

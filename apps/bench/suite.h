@@ -19,6 +19,12 @@
 //       connections: 3           # slam.mapping.connections
 //       realtime: false
 //       options: {slam: {mapping: {coarsest_level: 2}}}   # any other option overrides
+//   bounds:                      # optional: regression bounds, checked after the runs (bounds.h)
+//     - metric: ate_rmse_m       # a metric of results.json (metrics.h: metric_names()), in its
+//                                # units there (ATE in m, depth_pc110 a fraction: 0.5 is 50 %)
+//       max: 0.05                # exactly one of max: (value must be <= it) and min: (>= it)
+//       sequence: office_loop    # optional: only this sequence (default: every sequence)
+//       configuration: all       # optional: only this configuration (default: every one)
 //
 // Parsing is strict (an unknown key is an error), and every error names the file and the line.
 #include <optional>
@@ -52,12 +58,24 @@ struct SuiteConfiguration {
   int options_line = 0;            ///< line of `options:`, for error messages of the overrides
 };
 
+/// A regression bound: every matching run's median of `metric` must be <= limit (is_max) or
+/// >= limit. `dfslam bench` exits with status 1 when one is violated (bounds.h).
+struct SuiteBound {
+  std::string metric;
+  bool is_max = true;         ///< `max:` (else `min:`)
+  double limit = 0;
+  std::string sequence;       ///< empty: every sequence
+  std::string configuration;  ///< empty: every configuration
+  int line = 0;
+};
+
 struct Suite {
   std::string file;  ///< source name used in messages
   std::string name;
   std::string data_root;
   std::vector<SuiteSequence> sequences;
   std::vector<SuiteConfiguration> configurations;
+  std::vector<SuiteBound> bounds;
   std::string depth_configuration;       ///< Table II (default: the first configuration)
   std::string trajectory_configuration;  ///< Table III and the plots (default: the first)
 };

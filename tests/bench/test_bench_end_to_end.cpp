@@ -1,6 +1,6 @@
 // One tiny suite through the program, as a user runs it: one generated sequence of 30 frames at
 // 320x240 and one configuration (well under a minute), then the rules of the output folder and
-// `bench compare` on the results.
+// `bench compare` on the results, and a violated regression bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -91,6 +91,31 @@ TEST_F(BenchEndToEnd, TinySuiteWritesResultsTablesAndPlots) {
   ASSERT_EQ(dfslam("bench compare " + (out / "results.json").string() + " " + (out / "results.json").string(), log), 0)
       << slurp(log);
   EXPECT_NE(slurp(log).find("worse beyond noise: 0"), std::string::npos) << slurp(log);
+}
+
+// A bound no system can meet: the results are written, the console names the bound and the
+// command exits with status 1 (as for a failed run), so CI fails.
+TEST_F(BenchEndToEnd, ViolatedBoundFailsTheCommand) {
+  std::ofstream(dir_ / "bounded.yaml") << "name: bounded\n"
+                                          "sequences:\n"
+                                          "  - name: wall\n"
+                                          "    synth: {scene: textured_wall, motion: xyz, frames: 20, seed: 3, size: 320x240}\n"
+                                          "configurations:\n"
+                                          "  - {name: fast, factors: pho+rep, connections: 2}\n"
+                                          "bounds:\n"
+                                          "  - {metric: ate_rmse_m, max: 1.0e-9}\n"
+                                          "  - {metric: frames, min: 20}\n";
+  const fs::path out = dir_ / "out", log = dir_ / "log.txt";
+  EXPECT_EQ(dfslam("bench " + (dir_ / "bounded.yaml").string() + " --out " + out.string(), log), 1) << slurp(log);
+  EXPECT_NE(slurp(log).find("bounded.yaml:8): wall × fast: ate_rmse_m = "), std::string::npos) << slurp(log);
+  EXPECT_NE(slurp(log).find("1 regression bound(s) violated"), std::string::npos) << slurp(log);
+  const nlohmann::json r = nlohmann::json::parse(slurp(out / "results.json"));
+  ASSERT_EQ(r["runs"][0]["status"], "ok") << "the run itself is fine";
+  ASSERT_EQ(r["bounds"].size(), 2u);
+  EXPECT_EQ(r["bounds"][0]["pass"], false);
+  EXPECT_EQ(r["bounds"][1]["pass"], true) << r["bounds"][1].dump();
+  EXPECT_NE(slurp(out / "results.md").find("| wall | fast | ate_rmse_m | ≤ 1e-09 |"), std::string::npos)
+      << slurp(out / "results.md");
 }
 
 TEST_F(BenchEndToEnd, RefusesAFolderItDidNotMake) {

@@ -2,6 +2,8 @@
 // relative floor), in the metric's own direction.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "apps/bench/compare.h"
 #include "apps/bench/metrics.h"
 
@@ -75,6 +77,21 @@ TEST(Metrics, FromSummary) {
   EXPECT_DOUBLE_EQ(m.at("track_ms_p95"), 5.0);
   EXPECT_DOUBLE_EQ(m.at("fps"), 25.0);
   EXPECT_EQ(m.count("depth_absrel"), 0u);
+}
+
+// metric_names() is what a suite's bounds may name: it must be exactly what a full summary gives.
+TEST(Metrics, NamesAreWhatAFullSummaryGives) {
+  json s = {{"fps", 1}, {"wall_s", 1}, {"frames", 1}, {"keyframes", 1}, {"lost", 1}, {"dropped", 1}};
+  s["eval"] = {{"ate_sim3_rmse_m", 1}, {"ate_scale", 1}, {"rpe_trans_rmse_m", 1}, {"rpe_rot_rmse_deg", 1},
+               {"depth_absrel", 1}, {"depth_pc110", 1}};
+  for (const char* stage : {"rectify", "track", "network", "mapping", "features"})
+    s["timing_ms"][stage] = {{"median", 1}, {"p95", 1}};
+  const Metrics m = metrics_from_summary(s);
+  std::vector<std::string> got;
+  for (const auto& [k, v] : m) got.push_back(k);
+  std::vector<std::string> names = metric_names();
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(got, names);
 }
 
 }  // namespace

@@ -57,5 +57,18 @@ TEST(ResultsTables, ListsWhatIsNotPresentWithThePath) {
   EXPECT_NE(md.find("- fr1_xyz × all: no frame could be tracked"), std::string::npos);
 }
 
+TEST(ResultsTables, BoundsSectionListsEveryCheck) {
+  const std::string t = bounds_table(fixture());
+  EXPECT_NE(t.find("5 pass, 3 violated, 2 not checked (data not present)"), std::string::npos) << t;
+  EXPECT_NE(t.find("| scene0084 | pho | ate_rmse_m | ≤ 0.09 | 0.1 | **violated** |"), std::string::npos) << t;
+  EXPECT_NE(t.find("| fr1_xyz | all | ate_rmse_m | ≤ 0.09 | — | **violated** (run failed) |"), std::string::npos) << t;
+  EXPECT_NE(t.find("| office0 | pho | ate_rmse_m | ≤ 0.09 | — | not present |"), std::string::npos) << t;
+  EXPECT_NE(t.find("| scene0084 | all | depth_pc110 | ≥ 0.5 | 0.7 | pass |"), std::string::npos) << t;
+  nlohmann::json none = fixture();
+  none.erase("bounds");
+  EXPECT_EQ(bounds_table(none), "") << "a suite without bounds has no section";
+  EXPECT_EQ(results_markdown(none).find("Regression bounds"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace df::bench

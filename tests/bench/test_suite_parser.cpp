@@ -27,6 +27,12 @@ configurations:
     factors: all
     connections: 2
     options: {slam: {mapping: {coarsest_level: 1}}}
+bounds:
+  - {metric: ate_rmse_m, max: 0.05}
+  - metric: depth_pc110
+    min: 0.5
+    sequence: wall
+    configuration: full
 )";
 
 TEST(SuiteParser, ReadsSequencesAndConfigurations) {
@@ -49,6 +55,18 @@ TEST(SuiteParser, ReadsSequencesAndConfigurations) {
   EXPECT_EQ(s.configurations[1].options_line, 19);
   EXPECT_EQ(s.depth_configuration, "full");
   EXPECT_EQ(s.trajectory_configuration, "fast");
+  ASSERT_EQ(s.bounds.size(), 2u);
+  EXPECT_EQ(s.bounds[0].metric, "ate_rmse_m");
+  EXPECT_TRUE(s.bounds[0].is_max);
+  EXPECT_DOUBLE_EQ(s.bounds[0].limit, 0.05);
+  EXPECT_EQ(s.bounds[0].sequence, "") << "no sequence: every sequence";
+  EXPECT_EQ(s.bounds[0].configuration, "");
+  EXPECT_EQ(s.bounds[0].line, 21);
+  EXPECT_FALSE(s.bounds[1].is_max);
+  EXPECT_DOUBLE_EQ(s.bounds[1].limit, 0.5);
+  EXPECT_EQ(s.bounds[1].sequence, "wall");
+  EXPECT_EQ(s.bounds[1].configuration, "full");
+  EXPECT_EQ(s.bounds[1].line, 22);
 }
 
 TEST(SuiteParser, DataRootOverrideWins) {
@@ -98,6 +116,42 @@ TEST(SuiteParser, BadValuesNameTheirLines) {
   EXPECT_EQ(line, 3);
 }
 
+TEST(SuiteParser, BadBoundsNameTheirLines) {
+  int line = 0;
+  std::string msg = error_of(replace(kGood, "    configuration: full\n", "    config: full\n"), &line);
+  EXPECT_NE(msg.find("unknown key 'config'"), std::string::npos) << msg;
+  EXPECT_EQ(line, 25);
+  msg = error_of(replace(kGood, "metric: depth_pc110", "metric: depth_pc120"), &line);
+  EXPECT_NE(msg.find("unknown metric 'depth_pc120'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("depth_pc110"), std::string::npos) << "the message lists the metrics: " << msg;
+  EXPECT_EQ(line, 22);
+  msg = error_of(replace(kGood, "sequence: wall", "sequence: floor"), &line);
+  EXPECT_NE(msg.find("no sequence named 'floor'"), std::string::npos) << msg;
+  EXPECT_EQ(line, 24);
+  msg = error_of(replace(kGood, "configuration: full", "configuration: slow"), &line);
+  EXPECT_NE(msg.find("no configuration named 'slow'"), std::string::npos) << msg;
+  EXPECT_EQ(line, 25);
+  msg = error_of(replace(kGood, "max: 0.05}", "max: 0.05, min: 0.01}"), &line);
+  EXPECT_NE(msg.find("exactly one of 'max:' and 'min:'"), std::string::npos) << msg;
+  EXPECT_EQ(line, 21);
+  msg = error_of(replace(kGood, "    min: 0.5\n", ""), &line);
+  EXPECT_NE(msg.find("exactly one of 'max:' and 'min:'"), std::string::npos) << msg;
+  EXPECT_EQ(line, 22);
+  msg = error_of(replace(kGood, "min: 0.5", "min: half"), &line);
+  EXPECT_NE(msg.find("half"), std::string::npos) << msg;
+  EXPECT_EQ(line, 23);
+  msg = error_of(replace(kGood, "min: 0.5", "min: .nan"), &line);
+  EXPECT_NE(msg.find("finite"), std::string::npos) << msg;
+  EXPECT_EQ(line, 23);
+  msg = error_of(replace(kGood, "  - {metric: ate_rmse_m, max: 0.05}\n", "  - {max: 0.05}\n"), &line);
+  EXPECT_NE(msg.find("needs a metric"), std::string::npos) << msg;
+  EXPECT_EQ(line, 21);
+  const std::string good = kGood;
+  msg = error_of(good.substr(0, good.find("bounds:")) + "bounds: {metric: fps, min: 1}\n", &line);
+  EXPECT_NE(msg.find("must be a list"), std::string::npos) << msg;
+  EXPECT_EQ(line, 20);
+}
+
 TEST(SuiteParser, StructuralMistakes) {
   int line = 0;
   EXPECT_NE(error_of(replace(kGood, "name: desk", "name: wall"), &line).find("second sequence"), std::string::npos);
@@ -128,6 +182,16 @@ TEST(SuiteParser, ShippedSuitesParse) {
     EXPECT_FALSE(s.sequences.empty()) << path;
   }
   EXPECT_EQ(read_suite_file(std::string(DFSLAM_SOURCE_DIR) + "/bench/suites/synthetic.yaml").sequences.size(), 42u);
+  // CI runs the quick suite with its bounds: every sequence's trajectory is bounded, so a system
+  // that loses any of them fails CI.
+  const Suite quick = read_suite_file(std::string(DFSLAM_SOURCE_DIR) + "/bench/suites/quick.yaml");
+  for (const SuiteSequence& q : quick.sequences) {
+    bool bounded = false;
+    for (const SuiteBound& b : quick.bounds)
+      bounded |= b.metric == "ate_rmse_m" && b.is_max && b.configuration.empty() &&
+                 (b.sequence.empty() || b.sequence == q.name);
+    EXPECT_TRUE(bounded) << q.name << " has no ATE bound in quick.yaml";
+  }
 }
 
 }  // namespace
