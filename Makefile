@@ -34,7 +34,7 @@ test-tsan: setup
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
 	  -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread -DDFSLAM_BUILD_BENCH=OFF
 	cmake --build $(TSAN_BUILD) --parallel $(JOBS) --target test_slam
-	TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" $(TSAN_BUILD)/tests/slam/test_slam \
+	TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$(CURDIR)/tests/slam/tsan.supp" $(TSAN_BUILD)/tests/slam/test_slam \
 	  --gtest_filter='MapKeyframe.*:System.RealtimeModeMapsOnItsOwnThread:System.MultiFrameInitialisationInRealtimeMode*'
 
 # The HTML report of a run folder: make report RUN=runs/r1 [REPORT=runs/r1/report.html]

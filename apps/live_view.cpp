@@ -33,6 +33,7 @@ const char* edge_kind(const GraphEdge& e) {
     case EdgeKind::kReprojection: return "reprojection";
     case EdgeKind::kGeometric: return "geometric";
     case EdgeKind::kOneWay: return "one_way";
+    case EdgeKind::kRelativePose: return "loop";  // only global loops add relative-pose edges
   }
   return "?";
 }
