@@ -12,22 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_test_util.h"
+
 namespace {
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// Runs dfslam with `args`, stdout and stderr into `log`; returns the exit code.
-int dfslam(const std::string& args, const fs::path& log) {
-  const std::string cmd = "OMP_WAIT_POLICY=passive " + std::string(DFSLAM_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+using df::bench::test::dfslam;
+using df::bench::test::slurp;
 
 class BenchEndToEnd : public ::testing::Test {
  protected:

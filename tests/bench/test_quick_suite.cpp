@@ -13,25 +13,21 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_test_util.h"
+
 namespace {
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using df::bench::test::dfslam;
+using df::bench::test::slurp;
 
 TEST(BenchQuickSuite, ShippedSuitePassesItsBounds) {
   const fs::path dir = fs::temp_directory_path() / ("dfslam_bench_quick_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path out = dir / "out", log = dir / "log.txt";
-  const std::string cmd = "OMP_WAIT_POLICY=passive " + std::string(DFSLAM_EXE) + " bench " + DFSLAM_SOURCE_DIR +
-                          "/bench/suites/quick.yaml --out " + out.string() + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << "status " << rc << "\n" << slurp(log);
+  const int rc = dfslam(std::string("bench ") + DFSLAM_SOURCE_DIR + "/bench/suites/quick.yaml --out " + out.string(), log);
+  EXPECT_EQ(rc, 0) << slurp(log);
 
   ASSERT_TRUE(fs::exists(out / "results.json")) << slurp(log);
   const nlohmann::json r = nlohmann::json::parse(slurp(out / "results.json"));

@@ -7,16 +7,12 @@
 #include <sstream>
 
 #include "apps/bench/results_tables.h"
+#include "bench_test_util.h"
 
 namespace df::bench {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::slurp;
 
 nlohmann::json fixture() { return nlohmann::json::parse(slurp(std::string(BENCH_GOLDEN_DIR) + "/results.json")); }
 
