@@ -21,6 +21,7 @@ void GraphOptions::validate() const {
   if (step_tolerance < 0) fail("step_tolerance", "must be >= 0");
   if (relinearize_threshold_pose < 0) fail("relinearize_threshold_pose", "must be >= 0");
   if (relinearize_threshold_vector < 0) fail("relinearize_threshold_vector", "must be >= 0");
+  if (threads < 1) fail("threads", "must be >= 1");
   if (!(lm_min_lambda > 0) || !(lm_max_lambda >= lm_min_lambda)) fail("lm_min_lambda", "need 0 < min <= max");
   if (!(lm_initial_lambda >= lm_min_lambda && lm_initial_lambda <= lm_max_lambda))
     fail("lm_initial_lambda", "must lie within [lm_min_lambda, lm_max_lambda]");

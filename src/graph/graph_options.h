@@ -30,6 +30,12 @@ struct GraphOptions {
   /// [vector units, e.g. code units] the same for real vectors (codes, points).
   double relinearize_threshold_vector = 5e-2;
 
+  /// Worker threads that linearise and evaluate factors in parallel, one factor per thread at a
+  /// time (factors are immutable, graph/factor.h). A factor's own pixel loop then runs on one
+  /// thread; with a single factor to do, it may use its own threads. Results do not depend on
+  /// this count: every factor's model and error is summed in factor order.
+  int threads = 2;
+
   /// Levenberg–Marquardt: initial damping λ of each update (H + λ·diag(H)).
   double lm_initial_lambda = 1e-5;
   /// Levenberg–Marquardt: λ is kept within [min, max]; past max the iteration gives up.
@@ -52,6 +58,7 @@ struct GraphOptions {
             "relinearise a pose once it moved this far (tangent norm, m and rad); 0 = always", Range::at_least(0));
     v.field("relinearize_threshold_vector", relinearize_threshold_vector,
             "relinearise a vector (code, point) once it moved this far (norm); 0 = always", Range::at_least(0));
+    v.field("threads", threads, "worker threads linearising and evaluating factors, >= 1", Range::threads());
     v.field("lm_initial_lambda", lm_initial_lambda, "initial Levenberg-Marquardt damping of each update", Range::at_least(0));
     v.field("lm_min_lambda", lm_min_lambda, "smallest damping", Range::at_least(0));
     v.field("lm_max_lambda", lm_max_lambda, "largest damping; the iteration gives up beyond it", Range::above(0));

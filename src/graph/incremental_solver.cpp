@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/parallel_over.h"
 #include "graph/linear_prior_factor.h"
 #include "graph/marginalization.h"
 #include "graph/ordering.h"
@@ -178,16 +179,25 @@ void IncrementalSolver::accumulate(Slot& slot, double sign) {
   undamped_factorized_ = false;
 }
 
-void IncrementalSolver::linearize_slot(Slot& slot) {
-  // An assembled slot's plan refers to the current (possibly not yet rebuilt) pattern, so its old
-  // model can always be taken out; a new slot simply waits for assemble().
-  const bool in_system = slot.assembled;
-  if (in_system) accumulate(slot, -1);
-  slot.linear = slot.factor->linearize(theta_);
-  slot.linearized = true;
-  slot.stale = false;
-  if (in_system) accumulate(slot, 1);
+void IncrementalSolver::linearize_slots(const std::vector<Slot*>& slots) {
+  std::vector<LinearFactor> models(slots.size());
+  parallel_over(int(slots.size()), options_.threads,
+                [&](int k) { models[k] = slots[k]->factor->linearize(theta_); });
+  // Into the assembled system in factor order, so the sums do not depend on the thread count.
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    Slot& slot = *slots[k];
+    // An assembled slot's plan refers to the current (possibly not yet rebuilt) pattern, so its
+    // old model can always be taken out; a new slot simply waits for assemble().
+    const bool in_system = slot.assembled;
+    if (in_system) accumulate(slot, -1);
+    slot.linear = std::move(models[k]);
+    slot.linearized = true;
+    slot.stale = false;
+    if (in_system) accumulate(slot, 1);
+  }
 }
+
+void IncrementalSolver::linearize_slot(Slot& slot) { linearize_slots({&slot}); }
 
 std::pair<int, int> IncrementalSolver::relinearize(bool all) {
   int moved = 0;
@@ -199,13 +209,11 @@ std::pair<int, int> IncrementalSolver::relinearize(bool all) {
     ++moved;
     for (FactorId id : v.factors) factors_.at(id).stale = true;
   }
-  int relinearized = 0;
-  for (auto& [id, slot] : factors_) {
-    if (slot.linearized && !slot.stale) continue;
-    linearize_slot(slot);
-    ++relinearized;
-  }
-  return {relinearized, moved};
+  std::vector<Slot*> todo;
+  for (auto& [id, slot] : factors_)
+    if (!slot.linearized || slot.stale) todo.push_back(&slot);
+  linearize_slots(todo);
+  return {int(todo.size()), moved};
 }
 
 void IncrementalSolver::assemble() {
@@ -252,22 +260,29 @@ std::vector<char> IncrementalSolver::moved_blocks(const Eigen::VectorXd& delta) 
 
 double IncrementalSolver::exact_correction(const Eigen::VectorXd& delta, const std::vector<char>& moved) const {
   if (std::none_of(moved.begin(), moved.end(), [](char m) { return m != 0; })) return 0;
-  Values candidate;  // filled lazily with the keys of exactly evaluated factors
-  double total = 0;
-  Eigen::VectorXd d;
+  Values candidate;  // the keys of exactly evaluated factors, at θ ⊕ Δ
+  std::vector<const Slot*> exact;
+  std::vector<Eigen::VectorXd> deltas;
   for (const auto& [id, slot] : factors_) {
-    bool exact = false;
-    for (int b : slot.blocks) exact = exact || moved[b];
-    if (!exact) continue;
-    d.resize(slot.linear.dim());
+    bool is_exact = false;
+    for (int b : slot.blocks) is_exact = is_exact || moved[b];
+    if (!is_exact) continue;
+    Eigen::VectorXd d(slot.linear.dim());
     for (std::size_t k = 0; k < slot.blocks.size(); ++k) {
       const Key key = slot.factor->keys()[k];
       const auto dk = delta.segment(hessian_.block_start(slot.blocks[k]), slot.linear.dims[k]);
       d.segment(slot.linear.offsets[k], slot.linear.dims[k]) = dk;
       if (!candidate.contains(key)) candidate.insert(key, df::retract(theta_.at(key), dk));
     }
-    total += slot.factor->error(candidate) - slot.linear.model_error(d);
+    exact.push_back(&slot);
+    deltas.push_back(std::move(d));
   }
+  std::vector<double> corrections(exact.size());
+  parallel_over(int(exact.size()), options_.threads, [&](int k) {
+    corrections[k] = exact[k]->factor->error(candidate) - exact[k]->linear.model_error(deltas[k]);
+  });
+  double total = 0;
+  for (double c : corrections) total += c;  // in factor order: independent of the thread count
   return total;
 }
 

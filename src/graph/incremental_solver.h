@@ -23,11 +23,16 @@
 // by their cached model. So the cost of evaluating a step grows with what moved, as relinearisation
 // does, and a step that relinearises nothing costs no factor evaluation at all. The gain ratio
 // (actual / predicted decrease, predicted by the undamped model) accepts or rejects the step and
-// adapts λ (Nielsen's rule).
+// adapts λ (Nielsen's rule). (Using the trial's new linearisation as its error and keeping it when
+// the step is accepted, to save the evaluation, was measured slower on generated scenes, where
+// rejected steps then cost full linearisations, and less accurate on the real clip.)
 //
 // Because no key of a cached model is past its threshold right after relinearisation, the error at
 // the current Δ is the assembled quadratic e + gᵀΔ + ½ΔᵀHΔ, and the candidate's is that minus the
 // predicted decrease, corrected only for the factors evaluated exactly: no pass over all factors.
+//
+// Threads. Relinearisation and the exact evaluation of a step run over the factors in parallel
+// (GraphOptions::threads; factors are immutable), and their results are summed in factor order.
 //
 // Structure. New variables or factors rebuild the block pattern, the block elimination order
 // (graph/ordering.h) and the symbolic factorisation; iterations on an unchanged structure reuse them
@@ -175,6 +180,8 @@ class IncrementalSolver {
   void accumulate(Slot& slot, double sign);
   /// Linearises a slot at θ, keeping the assembled system in step.
   void linearize_slot(Slot& slot);
+  /// The same for several slots, linearised in parallel (GraphOptions::threads).
+  void linearize_slots(const std::vector<Slot*>& slots);
   bool factorize_undamped();
   Eigen::VectorXd stacked_delta() const;
   void scatter_delta(const Eigen::VectorXd& delta);

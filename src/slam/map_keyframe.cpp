@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "track/keyframe_pyramid.h"
@@ -41,6 +42,19 @@ void MapKeyframe::publish(const SE3d& T_wk, const Eigen::VectorXd& code, int lev
   const int n = std::min<int>(levels, int(frame_->pyramid.size()));
   s->problem = std::make_shared<const TrackingProblem>(
       make_tracking_problem(make_keyframe_pyramid(frame_->gray(), depth, network_->level(0).camera, n, T_wk)));
+  std::lock_guard<std::mutex> lock(mutex_);
+  s->version = ++version_;
+  snapshot_ = std::move(s);
+}
+
+void MapKeyframe::publish_pose(const SE3d& T_wk) {
+  const std::shared_ptr<const TrackingSnapshot> current = snapshot();
+  if (!current) throw std::logic_error("MapKeyframe::publish_pose: no snapshot to move (publish one first)");
+  auto s = std::make_shared<TrackingSnapshot>(*current);
+  s->T_wk = T_wk;
+  auto problem = std::make_shared<TrackingProblem>(*current->problem);
+  problem->T_wk = T_wk;
+  s->problem = std::move(problem);
   std::lock_guard<std::mutex> lock(mutex_);
   s->version = ++version_;
   snapshot_ = std::move(s);

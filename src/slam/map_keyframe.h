@@ -53,6 +53,10 @@ class MapKeyframe {
   /// makes it the current snapshot. Thread-safe; the caller (the mapper, or the tracker for a new
   /// keyframe) does the work outside the lock.
   void publish(const SE3d& T_wk, const Eigen::VectorXd& code, int levels);
+  /// Publishes the current snapshot's depth at a new pose: the tracking problem's arrays are in the
+  /// keyframe's own camera frame, so a pose that moved while the code did not needs a copy with
+  /// the new T_wk, not a rebuild (a tenth of the time). Thread-safe.
+  void publish_pose(const SE3d& T_wk);
 
  private:
   int id_;

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/parallel_over.h"
 #include "graph/linear_prior_factor.h"
 #include "slam/map_state.h"
 #include "slam/pose_distance.h"
@@ -168,20 +169,30 @@ void Mapper::publish_moved(bool all) {
   // Tracking uses the keyframes of the active window; older ones only serve relocalisation, for
   // which a slightly stale snapshot does, and are brought up to date at the end.
   const int first_tracked = all ? 0 : std::max(0, int(keyframes_.size()) - options_.mapping.active_window);
-  for (const auto& kf : keyframes_) {
-    const SE3d T = solver_->pose(kf->pose_key());
-    const Eigen::VectorXd c = solver_->vector(kf->code_key());
+  // What moved is decided here; the rebuilds (a depth decode and a tracking problem each) run side
+  // by side, each keyframe publishing its own snapshot.
+  std::vector<std::pair<std::size_t, bool>> moved;  // (index in keyframes_, code moved: full rebuild)
+  for (std::size_t k = 0; k < keyframes_.size(); ++k) {
+    const MapKeyframe& kf = *keyframes_[k];
+    const SE3d T = solver_->pose(kf.pose_key());
+    const Eigen::VectorXd c = solver_->vector(kf.code_key());
     e.T_wk.push_back(T);
     e.codes.push_back(c);
-    if (kf->id() < first_tracked) continue;
-    const auto snap = kf->snapshot();
-    const bool moved = !snap || (c - snap->code).norm() > options_.mapping.snapshot_code_change ||
-                       (snap->T_wk.inverse() * T).log().norm() > options_.mapping.snapshot_pose_change;
-    if (moved) {
-      kf->publish(T, c, tracker_options_.levels);
-      ++stats_.snapshots;
-    }
+    if (kf.id() < first_tracked) continue;
+    const auto snap = kf.snapshot();
+    if (!snap || (c - snap->code).norm() > options_.mapping.snapshot_code_change)
+      moved.emplace_back(k, true);
+    else if ((snap->T_wk.inverse() * T).log().norm() > options_.mapping.snapshot_pose_change)
+      moved.emplace_back(k, false);
   }
+  parallel_over(int(moved.size()), options_.mapping.threads, [&](int m) {
+    const auto [k, full] = moved[std::size_t(m)];
+    if (full)
+      keyframes_[k]->publish(e.T_wk[k], e.codes[k], tracker_options_.levels);
+    else
+      keyframes_[k]->publish_pose(e.T_wk[k]);
+  });
+  stats_.snapshots += int(moved.size());
   std::lock_guard<std::mutex> lock(estimate_mutex_);
   estimate_ = std::move(e);
 }

@@ -33,7 +33,7 @@ TEST(GraphOptions, VisitsEveryFieldOnce) {
   GraphOptions o;
   NameCollector c;
   o.visit(c);
-  EXPECT_EQ(c.count, 13);
+  EXPECT_EQ(c.count, 14);
   EXPECT_EQ(c.names.size(), std::size_t(c.count));
   EXPECT_TRUE(c.names.count("relinearize_threshold_pose"));
 }
@@ -48,6 +48,9 @@ TEST(GraphOptions, DefaultsAreValidAndRangesChecked) {
   EXPECT_THROW(o.validate(), UsageError);
   o = GraphOptions();
   o.lm_initial_lambda = 1e20;
+  EXPECT_THROW(o.validate(), UsageError);
+  o = GraphOptions();
+  o.threads = 0;
   EXPECT_THROW(o.validate(), UsageError);
 }
 

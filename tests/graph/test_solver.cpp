@@ -9,6 +9,8 @@
 #include "core/error.h"
 #include "graph/incremental_solver.h"
 #include "graph/linear_prior_factor.h"
+#include "graph/pose_prior_factor.h"
+#include "graph/between_factor.h"
 #include "graph/vector_prior_factor.h"
 #include "test_problems.h"
 
@@ -197,6 +199,55 @@ TEST(IncrementalSolver, RelinearisesOnlyWhatMoved) {
   // Relinearising everything puts every factor at the estimate.
   s.relinearize_all();
   EXPECT_NEAR(s.error(), s.nonlinear_error(), 1e-9 * s.nonlinear_error());
+}
+
+TEST(IncrementalSolver, ThreadCountDoesNotChangeTheResult) {
+  // Factors are linearised and evaluated side by side, but summed in factor order.
+  const test::PoseGraph g = test::make_pose_graph(30, 3, 6);
+  GraphOptions o;
+  o.max_iterations_per_update = 3;
+  o.threads = 1;
+  const auto one = run_incrementally(g, o, nullptr);
+  o.threads = 4;
+  const auto four = run_incrementally(g, o, nullptr);
+  for (int k = 0; k < int(g.truth.size()); ++k) {
+    const Key key = Key::keyframe_pose(k);
+    EXPECT_EQ(one->pose(key).matrix(), four->pose(key).matrix()) << "pose " << k;  // bit for bit
+  }
+  EXPECT_EQ(one->error(), four->error());
+}
+
+/// A between factor whose linearisation throws once θ of its second key has moved from the origin.
+class ThrowingFactor : public Factor {
+ public:
+  ThrowingFactor(Key a, Key b) : Factor({a, b}), inner_(a, b, SE3d(), NoiseModel::unit(6)) {}
+  LinearFactor linearize(const Values& values) const override {
+    if (values.pose(keys()[1]).translation().norm() > 0.5) throw std::runtime_error("linearize failed");
+    return inner_.linearize(values);
+  }
+  double error(const Values& values) const override { return inner_.error(values); }
+
+ private:
+  BetweenFactor inner_;
+};
+
+TEST(IncrementalSolver, AFactorThatThrowsWhileLinearisedInParallelFailsTheUpdate) {
+  GraphOptions o = test::batch_options();
+  o.threads = 2;
+  IncrementalSolver s(o);
+  Values v;
+  test::Factors factors;
+  for (int k = 0; k < 8; ++k) {
+    v.insert(Key::keyframe_pose(k), SE3d());
+    if (k > 0) factors.push_back(std::make_shared<ThrowingFactor>(Key::keyframe_pose(k - 1), Key::keyframe_pose(k)));
+  }
+  factors.push_back(std::make_shared<PosePriorFactor>(Key::keyframe_pose(0), SE3d(), NoiseModel::unit(6)));
+  s.update(factors, v);
+  // A prior 1 m away pulls pose 7, and with it the others, past 0.5 m: the trial linearisation of
+  // the step throws on a worker thread, and the exception reaches the caller.
+  const SE3d far(SO3d(), Eigen::Vector3d(1, 0, 0));
+  EXPECT_THROW(s.update({std::make_shared<PosePriorFactor>(Key::keyframe_pose(7), far, NoiseModel::isotropic(6, 1e-3))}),
+               std::runtime_error);
 }
 
 TEST(IncrementalSolver, RemovingFactorsEqualsNeverAddingThem) {

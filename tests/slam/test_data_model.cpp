@@ -89,6 +89,35 @@ TEST(MapKeyframe, PublishingMakesNewVersionsWithTheirOwnDepth) {
   EXPECT_EQ(s1->code, kf->predicted_code());
 }
 
+TEST(MapKeyframe, APoseOnlyPublishKeepsTheDepthAndMovesThePose) {
+  const Fixture f = open_fixture();
+  auto kf = keyframe_of(f, 0, 0);
+  const auto s1 = kf->snapshot();
+  SE3d::Tangent xi = SE3d::Tangent::Zero();
+  xi[2] = 0.03;
+  xi[4] = 0.01;
+  const SE3d moved = s1->T_wk * SE3d::exp(xi);
+  kf->publish_pose(moved);
+  const auto s2 = kf->snapshot();
+  EXPECT_EQ(s2->version, 2u);
+  EXPECT_EQ(s2->T_wk.matrix(), moved.matrix());
+  EXPECT_EQ(s2->problem->T_wk.matrix(), moved.matrix());  // the tracker reads the problem's pose
+  EXPECT_EQ(s2->code, s1->code);
+  EXPECT_EQ(s2->median_depth, s1->median_depth);
+  ASSERT_EQ(s2->problem->num_levels(), s1->problem->num_levels());
+  for (int l = 0; l < s1->problem->num_levels(); ++l) {
+    EXPECT_EQ(s2->problem->levels[l].x, s1->problem->levels[l].x);  // keyframe-camera points: unchanged
+    EXPECT_EQ(s2->problem->levels[l].jacobian[5], s1->problem->levels[l].jacobian[5]);
+  }
+  EXPECT_NE(s1->problem->T_wk.matrix(), moved.matrix());  // the old snapshot is untouched
+  // The same as a full rebuild at the new pose and the old code.
+  kf->publish(moved, s1->code, 3);
+  const auto s3 = kf->snapshot();
+  EXPECT_EQ(s3->version, 3u);
+  EXPECT_EQ(s3->problem->levels[0].z, s2->problem->levels[0].z);
+  EXPECT_EQ(s3->problem->levels[0].intensity, s2->problem->levels[0].intensity);
+}
+
 TEST(MapKeyframe, SnapshotsStayConsistentUnderConcurrentPublishing) {
   const Fixture f = open_fixture();
   auto kf = keyframe_of(f, 0, 0);
