@@ -88,7 +88,9 @@ void register_demo_command(CLI::App& root, Context& ctx) {
     print_run_result(r, stdout);
     // The run's report (src/viz/run_report.h): one self-contained page and its plots beside it.
     const fs::path report_path = dir / "report.html";
-    const BuiltReport report = build_report(a.out, ReportOptions{});
+    ReportOptions report_options;
+    report_options.viz = ctx.config.viz;
+    const BuiltReport report = build_report(a.out, report_options);
     if (!report.three_missing.empty())
       std::cerr << "dfslam demo: warning: the report has no 3-D view: " << report.three_missing << "\n";
     write_report(report, report_path, true);  // the demo's own folder: the previous report is replaced

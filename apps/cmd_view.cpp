@@ -1,15 +1,21 @@
-// `dfslam view RUN_DIR [--port 8080] [--bind 127.0.0.1]`: serves the report page of a finished run
-// (src/viz) over HTTP until interrupted. Binds to the loopback address unless told otherwise.
+// `dfslam view RUN_DIR|MAP [--port 8080] [--bind 127.0.0.1]`: serves the report page of a finished run
+// (src/viz), or of a saved map, over HTTP until interrupted. Binds to the loopback address unless told otherwise.
+#include <atomic>
+#include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <string>
+#include <thread>
 
 #include "apps/commands.h"
+#include "apps/map_run_folder.h"
+#include "io/interrupt_cleanup.h"
 #include "viz/run_resources.h"
 #include "viz/viewer_server.h"
 
 namespace df::app {
 
-void register_view_command(CLI::App& root, Context& /*ctx*/) {
+void register_view_command(CLI::App& root, Context& ctx) {
   struct Args {
     std::string run_dir, groundtruth;
     int port = 8080;
@@ -17,15 +23,23 @@ void register_view_command(CLI::App& root, Context& /*ctx*/) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = root.add_subcommand("view", "Serve the report page of a run folder over HTTP (localhost by default)");
-  cmd->add_option("RUN_DIR", args->run_dir, "folder written by `dfslam run --out`")->required();
-  cmd->add_option("--port", args->port, "TCP port (refused when in use)")->capture_default_str()->check(CLI::Range(1, 65535));
+  cmd->add_option("RUN_DIR", args->run_dir, "folder written by `dfslam run --out`, or a map file (`--save-map`)")
+      ->required();
+  cmd->add_option("--port", args->port, "TCP port (refused when in use; 0: any free one, printed)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 65535));
   cmd->add_option("--bind", args->bind, "address to listen on; anything but loopback exposes the run to the network")
       ->capture_default_str();
   cmd->add_option("--groundtruth", args->groundtruth, "TUM ground truth (default: the source folder's groundtruth.txt)");
-  cmd->callback([args] {
+  cmd->callback([args, &ctx] {
     ReportOptions options;
     options.groundtruth = args->groundtruth;
-    const BuiltReport report = build_report(args->run_dir, options);
+    options.viz = ctx.config.viz;
+    const BuiltReport report =
+        is_map_file(args->run_dir)
+            ? build_report(run_folder_of_map(args->run_dir, ctx.config.slam.output),
+                           "dfslam map " + std::filesystem::path(args->run_dir).filename().string(), options)
+            : build_report(args->run_dir, options);
     if (!report.three_missing.empty())
       std::cerr << "dfslam view: warning: the 3-D view is unavailable: " << report.three_missing << "\n";
     ResourceStore store;
@@ -39,7 +53,11 @@ void register_view_command(CLI::App& root, Context& /*ctx*/) {
     const std::string host = args->bind.find(':') != std::string::npos ? "[" + args->bind + "]" : args->bind;
     std::cout << "dfslam view: serving " << args->run_dir << " at http://" << host << ":" << server.port()
               << "/ (Ctrl-C stops)" << std::endl;
-    server.wait();
+    // Ctrl-C or SIGTERM ends serving with exit status 0 (a second one ends the program at once).
+    std::atomic<bool> stop{false};
+    const GracefulStop graceful(stop);
+    while (!stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    server.stop();
   });
 }
 

@@ -16,6 +16,8 @@
 #include "place/place_options.h"
 #include "slam/sfm_experiment.h"
 #include "slam/slam_options.h"
+#include "viz/live_options.h"
+#include "viz/viz_options.h"
 
 namespace df::app {
 
@@ -34,6 +36,8 @@ struct Config {
   SfmOptions sfm;
   SlamOptions slam;
   PlaceOptions place;
+  VizOptions viz;
+  LiveViewOptions live;
 
   void visit(OptionsVisitor& v) {
     v.section("camera", camera, "the network camera that input frames are rectified onto");
@@ -49,6 +53,8 @@ struct Config {
     v.section("factors", factors, "the keyframe map's factors: photometric, geometric, reprojection, priors");
     v.section("sfm", sfm, "the multi-view code optimisation experiment (dfslam sfm)");
     v.section("slam", slam, "the SLAM system (dfslam run); tracking options come from track.tracker");
+    v.section("viz", viz, "the report page and its plots (dfslam report, view, demo)");
+    v.section("live", live, "the live viewer (dfslam run --view)");
     v.section("place", place, "place recognition: vocabulary, keyframe database (dfslam run's loops; dfslam vocab and place-eval take flags)");
   }
 };

@@ -212,9 +212,16 @@ void LiveView::publish(const System& system, const RunProgress& progress, const 
     EvalOptions ate_options;
     ate_options.alignment = "sim3";
     try {
-      const AteResult ate = evaluate_ate(*groundtruth_, system.trajectory(), ate_options);
+      const Trajectory estimate = system.trajectory();
+      const AteResult ate = evaluate_ate(*groundtruth_, estimate, ate_options);
       n["ate_sim3_rmse_m"] = ate.error.rmse;
       n["ate_pairs"] = ate.error.count;
+      // The ground truth so far, drawn where the alignment puts it in the estimate's frame.
+      double newest = estimate.front().timestamp;
+      for (const StampedPose& p : estimate) newest = std::max(newest, p.timestamp);
+      const Sim3d to_estimate = ate.transform.inverse();
+      for (const StampedPose& p : *groundtruth_)
+        if (p.timestamp <= newest) u.groundtruth.push_back(to_estimate * p.T_wc.translation());
     } catch (const InputError&) {
       // too few frames yet to align
     }
@@ -231,6 +238,13 @@ void LiveView::publish(const System& system, const RunProgress& progress, const 
   bytes_max_ = std::max(bytes_max_, publisher_->last().total());
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!finished) publish_ms_.push_back(ms);  // the end's σ is not part of the run's time
+}
+
+void LiveView::set_groundtruth(Trajectory groundtruth) {
+  // In time order, so that the line drawn from it follows the camera.
+  std::stable_sort(groundtruth.begin(), groundtruth.end(),
+                   [](const StampedPose& a, const StampedPose& b) { return a.timestamp < b.timestamp; });
+  groundtruth_ = std::move(groundtruth);
 }
 
 std::string LiveView::traffic_summary() const {

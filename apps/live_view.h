@@ -46,8 +46,9 @@ class LiveView {
   int port() const;
   std::string url() const;
 
-  /// The ground truth for "ATE so far" (--eval); without it no ATE is shown.
-  void set_groundtruth(Trajectory groundtruth) { groundtruth_ = std::move(groundtruth); }
+  /// The ground truth for "ATE so far" and the aligned ground-truth line (--eval); without it
+  /// neither is shown.
+  void set_groundtruth(Trajectory groundtruth);
   /// From the progress callback (caller's thread). `mapping_on_this_thread`: offline mode.
   void on_progress(const System& system, const RunProgress& progress, const ImageRgb8& current_frame,
                    bool mapping_on_this_thread);

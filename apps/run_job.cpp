@@ -66,7 +66,9 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   // the network loads.
   std::unique_ptr<LiveView> live;
   if (a.view) {
-    live = std::make_unique<LiveView>(a.view_settings, "dfslam run " + a.source + " (live)");
+    LiveViewSettings settings = a.view_settings;
+    settings.viz = ctx.config.live;
+    live = std::make_unique<LiveView>(settings, "dfslam run " + a.source + " (live)");
     if (a.eval) {
       Trajectory gt;
       for (std::size_t i = 0; i < seq->size(); ++i)

@@ -112,6 +112,9 @@ void LivePublisher::publish(const LiveUpdate& u) {
     edges = nlohmann::json::array();
     for (const LiveEdge& e : *u.edges) edges.push_back({e.i, e.j, e.kind});
   }
+  nlohmann::json groundtruth = nlohmann::json::array();
+  for (const Eigen::Vector3d& p : u.groundtruth)
+    for (int k = 0; k < 3; ++k) groundtruth.push_back(rounded(p[k], unit));
   const PinholeCamera& c = u.camera;
   nlohmann::json state = {
       {"update", updates_ + 1},
@@ -121,6 +124,7 @@ void LivePublisher::publish(const LiveUpdate& u) {
       {"stages", u.stages.is_null() ? nlohmann::json::object() : u.stages},
       {"keyframes", keyframes},
       {"edges", edges},
+      {"groundtruth", groundtruth},
       {"frame_chunks", frame_chunks_},
       {"current", {{"frame", u.current_frame_id}, {"state", to_string(u.current_state)}}},
       {"images", images},

@@ -64,6 +64,10 @@ struct LiveUpdate {
   int depth_keyframe = -1;               ///< the keyframe `depth` and `sigma` belong to
   std::optional<ImageF> depth;           ///< [m], 0 = none: the newest keyframe's decoded depth
   std::optional<ImageF> sigma;           ///< [m], its σ, when known (see apps/live_view.h)
+  /// [m] the ground truth's positions up to the newest frame, mapped into the estimate's world
+  /// frame by the ATE's Sim(3) alignment of this moment (empty without ground truth, or before
+  /// enough frames pair up to align). Sent whole each update: the alignment moves all of it.
+  std::vector<Eigen::Vector3d> groundtruth;
   std::string phase = "running";         ///< "running", "finished"
 };
 

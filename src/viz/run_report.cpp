@@ -14,7 +14,11 @@
 namespace df {
 
 BuiltReport build_report(const std::filesystem::path& run_dir, const ReportOptions& options) {
-  const RunFolder run = read_run_folder(run_dir);
+  return build_report(read_run_folder(run_dir),
+                      "dfslam run " + std::filesystem::absolute(run_dir).lexically_normal().filename().string(), options);
+}
+
+BuiltReport build_report(const RunFolder& run, const std::string& title, const ReportOptions& options) {
   BuiltReport report;
   report.groundtruth = find_groundtruth(run, options.groundtruth);
 
@@ -27,8 +31,7 @@ BuiltReport build_report(const std::filesystem::path& run_dir, const ReportOptio
     try {
       ate = evaluate_ate(gt, run.trajectory, eval);
     } catch (const InputError& e) {
-      throw InputError(report.groundtruth->string(),
-                       std::string("cannot be aligned with ") + (run_dir / "trajectory.txt").string() + ": " + e.what());
+      throw InputError(report.groundtruth->string(), "cannot be aligned with the trajectory of " + title + ": " + e.what());
     }
   }
 
@@ -45,7 +48,6 @@ BuiltReport build_report(const std::filesystem::path& run_dir, const ReportOptio
   report.three_missing = three.missing;
   std::vector<PagePlot> page_plots;
   for (const ReportPlot& plot : report.plots) page_plots.push_back({plot.caption, plot.png});
-  const std::string title = "dfslam run " + std::filesystem::absolute(run_dir).lexically_normal().filename().string();
   report.html = render_report_page(title, report.data, three, page_plots);
   return report;
 }

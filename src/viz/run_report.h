@@ -12,6 +12,8 @@
 
 namespace df {
 
+struct RunFolder;
+
 struct ReportOptions {
   std::filesystem::path groundtruth;  ///< empty: the source folder's groundtruth.txt when found
   std::filesystem::path three_dir = default_three_dir();
@@ -36,6 +38,9 @@ struct BuiltReport {
 /// Reads the run folder and ground truth and renders everything. InputError naming the file for a
 /// bad run folder, a missing or malformed ground-truth file, or one that does not pair up.
 BuiltReport build_report(const std::filesystem::path& run_dir, const ReportOptions& options);
+/// The same for a run already read (or built from a saved map, apps/map_run_folder.h), with the
+/// page's title.
+BuiltReport build_report(const RunFolder& run, const std::string& title, const ReportOptions& options);
 
 /// Writes `html_path` and, beside it, <stem>_<plot name> for each plot; with `force` existing
 /// files are replaced, otherwise InputError naming the first one that exists (nothing is written).

@@ -1,12 +1,14 @@
 // `dfslam run --view` end to end: a port in use is refused before any work, with a message that
 // names it; clients that vanish mid-run do not stop or break the run; a client that connects after
 // the run gets the whole map (every keyframe's cloud and every frame); paths outside the viewer's
-// resources are refused; SIGTERM ends the lingering viewer with exit status 0.
+// resources are refused; SIGTERM ends the lingering viewer with exit status 0; a bind beyond
+// loopback is announced loudly; the viewer's options come from the config file's `live` section.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 
 #include <chrono>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
@@ -89,12 +91,43 @@ TEST(LiveView, PortAndBindNeedView) {
   EXPECT_NE(r.all().find("--view"), std::string::npos) << r.all();
 }
 
+TEST(LiveView, ABindBeyondLoopbackIsAnnouncedLoudlyAndLoopbackIsNot) {
+  TempDir scratch;
+  const std::string seq = small_sequence();
+  const RunResult open = run_dfslam({"run", seq, "--out", scratch / "open", "--quiet", "--view", "--bind",
+                                     "0.0.0.0", "--port", "0", "--view-linger", "0"},
+                                    scratch);
+  EXPECT_EQ(open.exit_code, 0) << open.all();
+  EXPECT_NE(open.err.find("*** WARNING: dfslam run --view listens on 0.0.0.0"), std::string::npos) << open.err;
+  EXPECT_NE(open.out.find("live viewer at http://0.0.0.0:"), std::string::npos) << open.out;
+  const RunResult local = run_dfslam(
+      {"run", seq, "--out", scratch / "local", "--quiet", "--view", "--port", "0", "--view-linger", "0"}, scratch);
+  EXPECT_EQ(local.exit_code, 0) << local.all();
+  EXPECT_EQ(local.err.find("WARNING"), std::string::npos) << local.err;
+  EXPECT_NE(local.out.find("live viewer at http://127.0.0.1:"), std::string::npos) << local.out;
+}
+
+TEST(LiveView, LiveOptionsOutOfRangeInTheConfigFileAreRefused) {
+  TempDir scratch;
+  const fs::path config = scratch / "bad.yaml";
+  std::ofstream(config) << "live:\n  poll_ms: 5\n";
+  const RunResult r = run_dfslam({"--config", config.string(), "run", small_sequence(), "--out",
+                                  scratch / "o", "--quiet", "--view", "--port", "0"},
+                                 scratch);
+  EXPECT_NE(r.exit_code, 0) << r.all();
+  EXPECT_NE(r.err.find("live.poll_ms"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(scratch / "o"));
+}
+
 TEST(LiveView, VanishingClientsDoNotStopTheRunAndALateClientGetsTheWholeMap) {
   TempDir scratch;
   const std::string seq = small_sequence();
   const fs::path out = scratch / "out";
-  Process run({"run", seq, "--out", out.string(), "--eval", "--quiet", "--view", "--port", "0", "--view-wait",
-               "--view-linger", "120"},
+  // The live viewer's options come from the configuration file (its `live` section).
+  const fs::path config = scratch / "live.yaml";
+  std::ofstream(config) << "live:\n  poll_ms: 1234\n  cloud_stride: 8\n";
+  Process run({"--config", config.string(), "run", seq, "--out", out.string(), "--eval", "--quiet", "--view", "--port",
+               "0", "--view-wait", "--view-linger", "120"},
               scratch.path());
   // Process names its output files itself: find the one that gets the URL.
   int port = 0;
@@ -142,6 +175,9 @@ TEST(LiveView, VanishingClientsDoNotStopTheRunAndALateClientGetsTheWholeMap) {
   EXPECT_EQ(state["numbers"]["keyframes"], keyframes);
   EXPECT_TRUE(state["numbers"]["ate_sim3_rmse_m"].is_number()) << state["numbers"].dump();
   EXPECT_TRUE(state["edges"].is_array());
+  EXPECT_EQ(state["poll_ms"], 1234);
+  // --eval: the aligned ground truth of every frame, x, y, z each.
+  EXPECT_EQ(state["groundtruth"].size(), 3u * 8u);
   EXPECT_EQ(http_get(port, "/live/sigma.png").status, 200);
   // Only the viewer's own resources, never files (summary.json lies beside nothing it serves).
   for (const char* target : {"/../summary.json", "/%2e%2e/%2e%2e/etc/passwd", "/live/../../out/summary.json", "//etc/passwd"})

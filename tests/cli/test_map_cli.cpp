@@ -2,10 +2,15 @@
 // describes and `dfslam map export --ply` turns into the run's own map.ply, byte for byte; a map is
 // never written over a file without --force (and never over a file that is not a map); `--load-map`
 // continues mapping or, with --localize, only tracks in it; truncated, corrupted and foreign maps
-// are refused with a message naming the file and the fault.
+// are refused with a message naming the file and the fault; `dfslam report` and `dfslam view` show a
+// map file as they show a run.
+#include <csignal>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <thread>
 
 #include "cli/cli_test_util.h"
+#include "viz/http_probe.h"
 
 namespace df::test {
 namespace {
@@ -55,6 +60,40 @@ TEST(MapCli, ExportWritesTheRunsPointCloudByteForByte) {
   EXPECT_NE(again.exit_code, 0);
   EXPECT_CONTAINS(again.err, "mine.ply");
   EXPECT_EQ(slurp(t / "mine.ply"), "keep");
+}
+
+TEST(MapCli, ReportAndViewShowASavedMap) {
+  const SavedRun& s = saved();
+  const nlohmann::json sum = summary_of(s.out);
+  TempDir t;
+  const RunResult report = run_dfslam({"report", s.map.string(), "--out", t / "map.html"}, t);
+  ASSERT_EQ(report.exit_code, 0) << report.all();
+  EXPECT_CONTAINS(slurp(t / "map.html"), "dfslam map m.dfmap");
+  EXPECT_TRUE(fs::exists(t / "map_trajectory.png"));
+
+  Process view({"view", s.map.string(), "--port", "0"}, t.path());
+  int port = 0;
+  const std::regex url(R"(at http://127\.0\.0\.1:(\d+)/)");
+  for (int i = 0; i < 1200 && port == 0; ++i) {
+    for (const auto& e : fs::directory_iterator(t.path())) {
+      std::smatch m;
+      const std::string text = e.path().filename().string().rfind("stdout.", 0) == 0 ? slurp(e.path()) : "";
+      if (std::regex_search(text, m, url)) port = std::stoi(m[1].str());
+    }
+    if (port == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_GT(port, 0) << "no URL printed";
+  const HttpAnswer data = http_get(port, "/data.json");
+  ASSERT_EQ(data.status, 200);
+  const nlohmann::json d = nlohmann::json::parse(data.body);
+  // The map's keyframes and the trajectory of its tracked frames, as the run had them.
+  EXPECT_EQ(d["keyframes"].size(), sum["keyframes"].get<std::size_t>());
+  EXPECT_EQ(d["trajectory"].size(), 3 * sum["tracked"].get<std::size_t>());
+  EXPECT_EQ(d["counts"]["frames"], 8);
+  EXPECT_FALSE(d["points"]["positions"].empty()) << "no cloud";
+  view.signal(SIGTERM);
+  const RunResult r = view.wait();
+  EXPECT_EQ(r.exit_code, 0) << r.all();
 }
 
 TEST(MapCli, SaveMapNeverReplacesAFileThatIsNotAMap) {

@@ -122,6 +122,21 @@ TEST_F(LivePublisherTest, OnlyWhatChangedIsPutAgain) {
   EXPECT_EQ(publisher.last().clouds_sent, 1);
 }
 
+TEST_F(LivePublisherTest, TheAlignedGroundTruthIsSentWholeWithEveryState) {
+  LiveUpdate u = update_number(0);
+  publisher.publish(u);
+  nlohmann::json state = nlohmann::json::parse(test::http_get(server.port(), "/live/state.json").body);
+  EXPECT_TRUE(state["groundtruth"].empty());  // no ground truth: nothing drawn
+  u = update_number(1);
+  u.groundtruth = {Eigen::Vector3d(0.1234, -2, 3), Eigen::Vector3d(1, 2, 3.5)};
+  publisher.publish(u);
+  state = nlohmann::json::parse(test::http_get(server.port(), "/live/state.json").body);
+  ASSERT_EQ(state["groundtruth"].size(), 6u);  // x, y, z per position, rounded like the poses
+  EXPECT_NEAR(state["groundtruth"][0].get<double>(), 0.1234, 1e-3);
+  EXPECT_EQ(state["groundtruth"][1].get<double>(), -2.0);
+  EXPECT_EQ(state["groundtruth"][5].get<double>(), 3.5);
+}
+
 TEST_F(LivePublisherTest, ClientsThatVanishOrNeverReadDoNotHoldUpPublishing) {
   // A resource far larger than the socket buffers, so that the server is still writing when the
   // client goes away. (The server also ignores SIGPIPE; this test passes without that guard too,

@@ -7,7 +7,7 @@
 (function () {
   const view = {
     ready: false, available: false, error: null, version: 0, updates: 0, phase: 'connecting',
-    keyframes: 0, frustums: 0, clouds: 0, points: 0, frames: 0, trajectoryPoints: 0, edges: 0,
+    keyframes: 0, frustums: 0, clouds: 0, points: 0, frames: 0, trajectoryPoints: 0, groundtruthPoints: 0, edges: 0,
     framesSeen: [], bytes: 0,
   };
   window.dfslamLive = view;
@@ -35,7 +35,7 @@
     camera.up.set(0, -1, 0);  // the first camera's y points down
     camera.position.set(0, -1, -2);
     const controls = new THREE.OrbitControls(camera, renderer.domElement);
-    const t = { renderer, scene, camera, controls, userMoved: false, trajectory: null, edges: null, current: null };
+    const t = { renderer, scene, camera, controls, userMoved: false, trajectory: null, groundtruth: null, edges: null, current: null };
     controls.addEventListener('start', () => { t.userMoved = true; });
     controls.addEventListener('change', () => renderer.render(scene, camera));
     window.addEventListener('resize', () => {
@@ -123,6 +123,17 @@
     three.trajectory = new THREE.Line(tg, new THREE.LineBasicMaterial({ color: 0xff8c1a }));
     scene.add(three.trajectory);
     view.trajectoryPoints = flat.length / 3;
+    // The ground truth so far, aligned onto the estimate (runs with --eval).
+    if (three.groundtruth) { scene.remove(three.groundtruth); three.groundtruth.geometry.dispose(); three.groundtruth = null; }
+    const gt = Array.isArray(state.groundtruth) ? state.groundtruth : [];
+    view.groundtruthPoints = gt.length / 3;
+    if (gt.length >= 6) {
+      const gg = new THREE.BufferGeometry();
+      gg.setAttribute('position', new THREE.Float32BufferAttribute(gt, 3));
+      three.groundtruth = new THREE.Line(gg, new THREE.LineBasicMaterial({ color: 0xbbbbbb }));
+      three.groundtruth.userData.kind = 'groundtruth';
+      scene.add(three.groundtruth);
+    }
     // The factor graph's edges between keyframe centres, coloured by kind.
     if (three.edges) { scene.remove(three.edges); three.edges.geometry.dispose(); three.edges = null; }
     view.edges = 0;

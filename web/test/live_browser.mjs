@@ -82,6 +82,9 @@ try {
   if (view.frustums !== summary.keyframes) fail(`frustums ${view.frustums}, summary.json keyframes ${summary.keyframes}`);
   if (view.clouds !== summary.keyframes) fail(`clouds ${view.clouds}, summary.json keyframes ${summary.keyframes}`);
   if (view.trajectoryPoints !== summary.tracked) fail(`trajectory points ${view.trajectoryPoints}, tracked ${summary.tracked}`);
+  // The run has --eval: the aligned ground truth of every frame so far is drawn (one pose per
+  // generated frame).
+  if (view.groundtruthPoints !== summary.frames) fail(`ground-truth points ${view.groundtruthPoints}, frames ${summary.frames}`);
   if (view.frames !== summary.frames) fail(`frames ${view.frames}, summary.json frames ${summary.frames}`);
   if (view.edges < summary.keyframes - 1) fail(`${view.edges} graph edges for ${summary.keyframes} keyframes`);
   const images = await page.evaluate(() =>
@@ -105,7 +108,7 @@ try {
   if (colours < 10) fail(`the canvas is blank (${colours} colours)`);
   await page.screenshot({ path: screenshot, fullPage: true });
   console.log(`live_browser: frames seen while running ${[...running].join(',')}; keyframes ${summary.keyframes}, ` +
-              `frustums ${view.frustums}, points ${view.points}, trajectory ${view.trajectoryPoints}, edges ${view.edges}, ` +
+              `frustums ${view.frustums}, points ${view.points}, trajectory ${view.trajectoryPoints}, ground truth ${view.groundtruthPoints}, edges ${view.edges}, ` +
               `canvas colours ${colours}, cloud bytes fetched ${view.bytes}; screenshot ${screenshot}`);
 } catch (e) {
   fail(String(e && e.stack ? e.stack : e));

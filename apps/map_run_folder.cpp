@@ -1,0 +1,37 @@
+#include "apps/map_run_folder.h"
+
+#include "slam/map_file.h"
+#include "slam/map_state.h"
+
+namespace df::app {
+
+bool is_map_file(const std::filesystem::path& path) { return std::filesystem::is_regular_file(path); }
+
+RunFolder run_folder_of_map(const std::filesystem::path& file, const OutputOptions& output) {
+  const MapState m = load_map_file(file);
+  RunFolder run;
+  run.dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+  run.trajectory = map_trajectory(m);
+  run.keyframes = map_keyframe_trajectory(m);
+  run.map = map_point_cloud(m, output);
+  int lost = 0, relocalised = 0, one_way = 0;
+  for (const FrameRecord& r : m.records) lost += r.lost, relocalised += r.relocalised, one_way += r.one_way;
+  int loops = 0;
+  for (const SavedPair& p : m.pairs) loops += p.loop;
+  const PinholeCamera& c = m.camera;
+  run.summary = {
+      {"map_file", file.string()},
+      {"factors", m.factors},
+      {"frames", m.records.size()},
+      {"tracked", run.trajectory.size()},
+      {"keyframes", m.keyframes.size()},
+      {"one_way_frames", one_way},
+      {"lost", lost},
+      {"relocalised", relocalised},
+      {"loop_pairs", loops},
+      {"camera", {{"fx", c.fx}, {"fy", c.fy}, {"cx", c.cx}, {"cy", c.cy}, {"width", c.width}, {"height", c.height}}},
+  };
+  return run;
+}
+
+}  // namespace df::app
