@@ -108,9 +108,9 @@ void LiveView::serve_until_interrupted(double max_s, const std::atomic<bool>& st
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
 }
 
-void LiveView::on_progress(const System& system, const RunProgress& progress, const ImageRgb8& current_frame,
+void LiveView::on_progress(System& system, const RunProgress& progress, const ImageRgb8& current_frame,
                            bool mapping_on_this_thread) {
-  publish(system, progress, current_frame, mapping_on_this_thread, nullptr);
+  publish(system, progress, current_frame, mapping_on_this_thread, false);
 }
 
 void LiveView::on_finished(System& system, const RunReport& report, const ImageRgb8& current_frame) {
@@ -120,11 +120,11 @@ void LiveView::on_finished(System& system, const RunReport& report, const ImageR
   p.keyframes = int(system.keyframes().size());
   p.lost = system.lost();
   p.dropped = report.dropped;
-  publish(system, p, current_frame, true, &system);
+  publish(system, p, current_frame, true, true);
 }
 
-void LiveView::publish(const System& system, const RunProgress& progress, const ImageRgb8& current_frame,
-                       bool mapping_safe, System* finished) {
+void LiveView::publish(System& system, const RunProgress& progress, const ImageRgb8& current_frame,
+                       bool mapping_safe, bool finished) {
   const auto t0 = std::chrono::steady_clock::now();
   LiveUpdate u;
   u.camera = system.camera();
@@ -178,8 +178,11 @@ void LiveView::publish(const System& system, const RunProgress& progress, const 
     if (newest) {
       u.depth_keyframe = id;
       u.depth = depth;
-      if (finished) try {
-          u.sigma = finished->depth_sigma(id);
+      // σ from the code's marginal covariance: the mapper's solver is this thread's in offline mode
+      // (a covariance query factorises H but moves no estimate, so the run is the same with or
+      // without a viewer); in --realtime it belongs to the mapping thread until the end.
+      if (mapping_safe) try {
+          u.sigma = system.depth_sigma(id);
         } catch (const std::exception& e) {
           std::cerr << "dfslam run --view: no depth sigma for keyframe " << id << ": " << e.what() << "\n";
         }

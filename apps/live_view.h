@@ -6,11 +6,11 @@
 //     trajectory(), keyframes() and their snapshots, estimate(); and, offline only, where the
 //     caller's thread also runs the mapping: edges(), mapper_stats() and the mapping stage time);
 //   - after System::finish(): everything, the depth σ included.
-// So edges, loops and the mapping time are live offline and shown at the end in realtime mode, and
-// the newest keyframe's depth σ (the marginal covariance of its code, which needs the solver) is
-// shown once the run has finished: computing it mid-run would refactorise the mapper's solver
-// between frames and change the run. The HTTP threads only read the store: a slow or vanished
-// browser never makes the system wait.
+// So edges, loops, the mapping time and the newest keyframe's depth σ (the marginal covariance of
+// its code, which needs the mapper's solver) are live offline and shown at the end in realtime
+// mode. A covariance query factorises the information matrix but moves no estimate and no
+// linearisation point, so an offline run gives the same results with or without a viewer. The
+// HTTP threads only read the store: a slow or vanished browser never makes the system wait.
 #include <atomic>
 #include <memory>
 #include <optional>
@@ -50,7 +50,7 @@ class LiveView {
   /// neither is shown.
   void set_groundtruth(Trajectory groundtruth);
   /// From the progress callback (caller's thread). `mapping_on_this_thread`: offline mode.
-  void on_progress(const System& system, const RunProgress& progress, const ImageRgb8& current_frame,
+  void on_progress(System& system, const RunProgress& progress, const ImageRgb8& current_frame,
                    bool mapping_on_this_thread);
   /// After run_sequence() (System::finish() has run): the converged map, σ and edges.
   void on_finished(System& system, const RunReport& report, const ImageRgb8& current_frame);
@@ -64,8 +64,8 @@ class LiveView {
   std::string traffic_summary() const;
 
  private:
-  void publish(const System& system, const RunProgress& progress, const ImageRgb8& current_frame, bool mapping_safe,
-               System* finished);
+  void publish(System& system, const RunProgress& progress, const ImageRgb8& current_frame, bool mapping_safe,
+               bool finished);
 
   LiveViewSettings settings_;
   std::unique_ptr<ResourceStore> store_;

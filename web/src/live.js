@@ -7,7 +7,7 @@
 (function () {
   const view = {
     ready: false, available: false, error: null, version: 0, updates: 0, phase: 'connecting',
-    keyframes: 0, frustums: 0, clouds: 0, points: 0, frames: 0, trajectoryPoints: 0, groundtruthPoints: 0, edges: 0,
+    keyframes: 0, frustums: 0, clouds: 0, points: 0, frames: 0, trajectoryPoints: 0, groundtruthPoints: 0, sigmaWhileRunning: false, edges: 0,
     framesSeen: [], bytes: 0,
   };
   window.dfslamLive = view;
@@ -17,6 +17,7 @@
   const frames = new Map();     // id -> {kf, t: [x, y, z] in the keyframe's frame, state}
   const keyframes = new Map();  // id -> {version, p: Vector3, q: Quaternion, frustum, cloud}
   let state = null;
+  let settled = false;          // the finished state was followed by one more poll (see poll())
   let three = null;
 
   function setup3d() {
@@ -247,7 +248,11 @@
       }
       view.keyframes = state.keyframes.length;
       view.frames = frames.size;
-      view.phase = state.phase;
+      // A state fetched after the version answer can be newer than the resources that answer listed
+      // (the run puts while the page reads): the page calls the run finished only after one more
+      // poll, which lists whatever the finished state refers to.
+      view.phase = state.phase === 'finished' && !settled ? 'finishing' : state.phase;
+      if (state.phase === 'running' && state.images.sigma) view.sigmaWhileRunning = true;
       view.updates += 1;
       // The frame counts of the states seen while the run was going (tests: the numbers update live).
       if (state.phase === 'running' && view.framesSeen[view.framesSeen.length - 1] !== state.numbers.frames)
@@ -259,14 +264,19 @@
 
   async function loop() {
     try {
+      const finishedBefore = state && state.phase === 'finished';
       await poll();
+      if (finishedBefore && !settled) {
+        settled = true;
+        view.phase = 'finished';
+      }
       view.error = null;
     } catch (e) {
       view.error = String(e);  // the run may have ended and its server with it: keep what is shown
       document.getElementById('subtitle').textContent = 'not connected (' + e + '); showing the last state';
     }
     view.ready = true;
-    setTimeout(loop, state && state.phase === 'finished' ? 2000 : (state ? state.poll_ms : 300));
+    setTimeout(loop, state && state.phase === 'finished' ? (settled ? 2000 : 0) : (state ? state.poll_ms : 300));
   }
 
   try {

@@ -84,6 +84,8 @@ try {
   if (view.trajectoryPoints !== summary.tracked) fail(`trajectory points ${view.trajectoryPoints}, tracked ${summary.tracked}`);
   // The run has --eval: the aligned ground truth of every frame so far is drawn (one pose per
   // generated frame).
+  // Offline, the newest keyframe's σ (marginal covariance of its code) is live, not only at the end.
+  if (!view.sigmaWhileRunning) fail('no depth σ was shown while the run was running');
   if (view.groundtruthPoints !== summary.frames) fail(`ground-truth points ${view.groundtruthPoints}, frames ${summary.frames}`);
   if (view.frames !== summary.frames) fail(`frames ${view.frames}, summary.json frames ${summary.frames}`);
   if (view.edges < summary.keyframes - 1) fail(`${view.edges} graph edges for ${summary.keyframes} keyframes`);
