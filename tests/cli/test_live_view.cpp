@@ -2,7 +2,8 @@
 // names it; clients that vanish mid-run do not stop or break the run; a client that connects after
 // the run gets the whole map (every keyframe's cloud and every frame); paths outside the viewer's
 // resources are refused; SIGTERM ends the lingering viewer with exit status 0; a bind beyond
-// loopback is announced loudly; the viewer's options come from the config file's `live` section.
+// loopback is announced loudly; the viewer's options come from the config file's `live` section;
+// an offline run's outputs are the same with and without the viewer.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -105,6 +106,20 @@ TEST(LiveView, ABindBeyondLoopbackIsAnnouncedLoudlyAndLoopbackIsNot) {
   EXPECT_EQ(local.exit_code, 0) << local.all();
   EXPECT_EQ(local.err.find("WARNING"), std::string::npos) << local.err;
   EXPECT_NE(local.out.find("live viewer at http://127.0.0.1:"), std::string::npos) << local.out;
+}
+
+TEST(LiveView, AnOfflineRunGivesTheSameResultsWithAndWithoutTheViewer) {
+  // The viewer reads the map between frames (the depth σ included, a covariance query on the
+  // mapper's solver) and must change nothing.
+  TempDir scratch;
+  const std::string seq = small_sequence();
+  const RunResult plain = run_dfslam({"run", seq, "--out", scratch / "plain", "--quiet"}, scratch);
+  ASSERT_EQ(plain.exit_code, 0) << plain.all();
+  const RunResult viewed = run_dfslam(
+      {"run", seq, "--out", scratch / "viewed", "--quiet", "--view", "--port", "0", "--view-linger", "0"}, scratch);
+  ASSERT_EQ(viewed.exit_code, 0) << viewed.all();
+  EXPECT_TRUE(slurp(scratch / "plain/trajectory.txt") == slurp(scratch / "viewed/trajectory.txt"));
+  EXPECT_TRUE(slurp(scratch / "plain/map.ply") == slurp(scratch / "viewed/map.ply"));
 }
 
 TEST(LiveView, LiveOptionsOutOfRangeInTheConfigFileAreRefused) {
