@@ -77,6 +77,31 @@ std::string render_ate_over_time_png(const AteResult& ate, const VizOptions& opt
   return png(image);
 }
 
+std::string render_rpe_over_time_png(const RpeResult& rpe, const VizOptions& options) {
+  cv::Mat image(options.plot_height, options.plot_width, CV_8UC3, kBackground);
+  const double t0 = rpe.estimate_timestamps_0.empty() ? 0 : rpe.estimate_timestamps_0.front();
+  std::vector<cv::Point2d> trans, rot;
+  for (std::size_t i = 0; i < rpe.translational_errors.size(); ++i) {
+    trans.emplace_back(rpe.estimate_timestamps_0[i] - t0, rpe.translational_errors[i]);
+    rot.emplace_back(rpe.estimate_timestamps_0[i] - t0, rpe.rotational_errors[i]);
+  }
+  const int half = options.plot_height / 2;
+  char title[160];
+  PlotRange range = range_of(trans, 1e-3);
+  range.y0 = 0;
+  std::snprintf(title, sizeof title, "RPE over time: translation (RMSE %.4g m, %zu pairs)", rpe.translational.rmse,
+                rpe.translational.count);
+  PlotAxes top(image, {0, 0, options.plot_width, half}, range, false, title, "time [s]", "error [m]");
+  top.polyline(trans, kEstimate, 2);
+  range = range_of(rot, 1e-2);
+  range.y0 = 0;
+  std::snprintf(title, sizeof title, "rotation (RMSE %.3g deg)", rpe.rotational.rmse);
+  PlotAxes bottom(image, {0, half, options.plot_width, options.plot_height - half}, range, false, title, "time [s]",
+                  "error [deg]");
+  bottom.polyline(rot, kEstimate, 2);
+  return png(image);
+}
+
 std::string render_stage_timings_png(const nlohmann::json& timing_ms, const VizOptions& options) {
   struct Stage {
     std::string name;

@@ -9,6 +9,7 @@
 
 #include "core/trajectory.h"
 #include "eval/ate.h"
+#include "eval/rpe.h"
 #include "viz/viz_options.h"
 
 namespace df {
@@ -16,6 +17,9 @@ namespace df {
 /// Without ground truth (`ate` null) the estimate alone is drawn in its own frame.
 std::string render_trajectory_views_png(const Trajectory& estimate, const AteResult* ate, const VizOptions& options);
 std::string render_ate_over_time_png(const AteResult& ate, const VizOptions& options);
+/// Translational (top) and rotational (bottom) relative pose error over time, at the time of each
+/// pair's first pose.
+std::string render_rpe_over_time_png(const RpeResult& rpe, const VizOptions& options);
 /// `timing_ms`: {stage: {median, p95, count}}; stages without samples are left out.
 std::string render_stage_timings_png(const nlohmann::json& timing_ms, const VizOptions& options);
 

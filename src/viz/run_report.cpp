@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "eval/ate.h"
+#include "eval/rpe.h"
 #include "io/atomic_file.h"
 #include "io/trajectory_file.h"
 #include "viz/groundtruth_source.h"
@@ -23,9 +24,10 @@ BuiltReport build_report(const RunFolder& run, const std::string& title, const R
   report.groundtruth = find_groundtruth(run, options.groundtruth);
 
   std::optional<AteResult> ate;
+  Trajectory gt;
   if (report.groundtruth) {
     std::vector<std::string> warnings;
-    const Trajectory gt = read_tum_trajectory(*report.groundtruth, &warnings);
+    gt = read_tum_trajectory(*report.groundtruth, &warnings);
     EvalOptions eval;
     eval.alignment = "sim3";  // monocular: the estimate's scale is arbitrary
     try {
@@ -38,7 +40,18 @@ BuiltReport build_report(const RunFolder& run, const std::string& title, const R
   report.data = report_data(run, ate, options.viz);
   report.plots.push_back({"trajectory.png", "Trajectory, top and side views",
                           render_trajectory_views_png(run.trajectory, ate ? &*ate : nullptr, options.viz)});
-  if (ate) report.plots.push_back({"ate.png", "ATE over time", render_ate_over_time_png(*ate, options.viz)});
+  if (ate) {
+    report.plots.push_back({"ate.png", "ATE over time", render_ate_over_time_png(*ate, options.viz)});
+    // Relative pose error at the Sim(3) scale, as summary.json's rpe_* (slam/run_evaluation.cpp).
+    EvalOptions eval;
+    eval.estimate_scale = ate->scale;
+    try {
+      const RpeResult rpe = evaluate_rpe(gt, run.trajectory, eval);
+      report.plots.push_back({"rpe.png", "RPE over time", render_rpe_over_time_png(rpe, options.viz)});
+    } catch (const InputError&) {
+      // too few pairs a second apart (a very short run): no RPE plot
+    }
+  }
   report.plots.push_back({"timings.png", "Per-stage timings",
                           render_stage_timings_png(run.summary.value("timing_ms", nlohmann::json::object()), options.viz)});
   const std::string sheet = render_keyframe_sheet_png(run.keyframe_images, options.viz);

@@ -117,9 +117,13 @@ TEST(RunReport, GroundTruthFromTheSourceFolderIsAlignedIntoTheEstimateFrame) {
   const nlohmann::json& est = report.data["trajectory"];
   ASSERT_EQ(gt.size(), est.size());
   for (std::size_t i = 0; i < gt.size(); ++i) EXPECT_NEAR(gt[i].get<double>(), est[i].get<double>(), 2e-3) << i;
-  int ate_plots = 0;
-  for (const ReportPlot& plot : report.plots) ate_plots += plot.name == "ate.png";
+  int ate_plots = 0, rpe_plots = 0;
+  for (const ReportPlot& plot : report.plots) {
+    ate_plots += plot.name == "ate.png";
+    rpe_plots += plot.name == "rpe.png" && plot.png.size() > 1000;
+  }
   EXPECT_EQ(ate_plots, 1);
+  EXPECT_EQ(rpe_plots, 1);  // relative pose error over time, at the alignment's scale
 }
 
 TEST(RunReport, WithoutGroundTruthThereIsNoAlignment) {
@@ -129,6 +133,7 @@ TEST(RunReport, WithoutGroundTruthThereIsNoAlignment) {
   EXPECT_FALSE(report.groundtruth.has_value());
   EXPECT_TRUE(report.data["ate"].is_null());
   EXPECT_TRUE(report.data["groundtruth"].empty());
+  for (const ReportPlot& plot : report.plots) EXPECT_TRUE(plot.name != "ate.png" && plot.name != "rpe.png") << plot.name;
 }
 
 TEST(RunReport, AGivenGroundTruthFileMustExist) {
