@@ -189,12 +189,12 @@ void LiveView::publish(System& system, const RunProgress& progress, const ImageR
     }
   }
 
-  if (mapping_safe) {
-    std::vector<LiveEdge> edges;
-    for (const GraphEdge& e : system.edges())
-      if (e.kind != EdgeKind::kOneWay) edges.push_back({e.i, e.j, edge_kind(e)});
-    u.edges = std::move(edges);
-  }
+  // The edges as of the last mapping step: the mapper's own copy (its estimate), safe to read in
+  // --realtime too, where the mapping thread owns the graph.
+  std::vector<LiveEdge> edges;
+  for (const GraphEdge& e : estimate.edges)
+    if (e.kind != EdgeKind::kOneWay) edges.push_back({e.i, e.j, edge_kind(e)});
+  u.edges = std::move(edges);
 
   int one_way = 0, relocalised = 0;
   for (const FrameRecord& r : records) one_way += r.one_way, relocalised += r.relocalised;
@@ -208,7 +208,7 @@ void LiveView::publish(System& system, const RunProgress& progress, const ImageR
   n["lost"] = system.lost();
   n["relocalised"] = system.relocalised();
   n["dropped"] = progress.dropped;
-  n["loops_local"] = mapping_safe ? nlohmann::json(system.mapper_stats().loops_local) : nlohmann::json(nullptr);
+  n["loops_local"] = estimate.loops_local;
   n["mapping_steps"] = estimate.steps;
   if (groundtruth_) {
     n["ate_sim3_rmse_m"] = nullptr;

@@ -3,11 +3,12 @@
 // server (src/viz/viewer_server.h) and the publisher (src/viz/live_publisher.h), and reads the
 // System only where that is safe:
 //   - inside the run's progress callback, on the caller's thread between frames (records(),
-//     trajectory(), keyframes() and their snapshots, estimate(); and, offline only, where the
-//     caller's thread also runs the mapping: edges(), mapper_stats() and the mapping stage time);
-//   - after System::finish(): everything, the depth σ included.
-// So edges, loops, the mapping time and the newest keyframe's depth σ (the marginal covariance of
-// its code, which needs the mapper's solver) are live offline and shown at the end in realtime
+//     trajectory(), keyframes() and their snapshots, estimate() with the graph's edges and loop
+//     count as of the last mapping step; and, offline only, where the caller's thread also runs
+//     the mapping: the mapping stage time and the mapper's solver for the depth σ);
+//   - after System::finish(): everything.
+// So the edges and loops are live in both modes, and the mapping time and the newest keyframe's
+// depth σ (the marginal covariance of its code) are live offline and shown at the end in realtime
 // mode. A covariance query factorises the information matrix but moves no estimate and no
 // linearisation point, so an offline run gives the same results with or without a viewer. The
 // HTTP threads only read the store: a slow or vanished browser never makes the system wait.

@@ -166,6 +166,8 @@ void Mapper::finish(int iterations) {
 void Mapper::publish_moved(bool all) {
   MapEstimate e;
   e.steps = stats_.steps;
+  e.edges = builder_.edges();
+  e.loops_local = stats_.loops_local;
   // Tracking uses the keyframes of the active window; older ones only serve relocalisation, for
   // which a slightly stale snapshot does, and are brought up to date at the end.
   const int first_tracked = all ? 0 : std::max(0, int(keyframes_.size()) - options_.mapping.active_window);

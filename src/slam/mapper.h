@@ -28,11 +28,14 @@ namespace df {
 
 struct MapState;
 
-/// Keyframe poses and codes as of the last mapping step, by keyframe id.
+/// Keyframe poses and codes as of the last mapping step, by keyframe id, and the graph's edges
+/// then: a copy other threads may read while the mapping thread goes on (the live viewer).
 struct MapEstimate {
   std::vector<SE3d> T_wk;
   std::vector<Eigen::VectorXd> codes;
-  int steps = 0;  ///< mapping steps so far
+  std::vector<GraphEdge> edges;  ///< keyframe pairs and one-way frames, as GraphBuilder::edges()
+  int loops_local = 0;           ///< local loops closed so far
+  int steps = 0;                 ///< mapping steps so far
 };
 
 struct MapperStats {

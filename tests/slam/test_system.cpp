@@ -85,6 +85,18 @@ TEST(System, RealtimeModeMapsOnItsOwnThread) {
   EXPECT_GT(r.system->mapper_stats().steps, 0);
   const RunEvaluation ev = evaluate_run(*r.seq, *r.pipeline, *r.system, EvalOptions());
   EXPECT_LT(ev.ate_sim3_rmse_m, 0.1 * ev.path_length_m);
+  // The copy of the graph the mapping thread publishes with its estimate (what the live viewer
+  // reads while it runs) is the graph.
+  const MapEstimate e = r.system->estimate();
+  const std::vector<GraphEdge> edges = r.system->edges();
+  ASSERT_EQ(e.edges.size(), edges.size());
+  EXPECT_GE(edges.size(), r.system->keyframes().size() - 1);
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    EXPECT_EQ(e.edges[k].i, edges[k].i);
+    EXPECT_EQ(e.edges[k].j, edges[k].j);
+    EXPECT_EQ(e.edges[k].kind, edges[k].kind);
+  }
+  EXPECT_EQ(e.loops_local, r.system->mapper_stats().loops_local);
 }
 
 TEST(System, OutputsAreReadableByIo) {
