@@ -29,11 +29,7 @@ void register_report_command(CLI::App& root, Context& ctx) {
     ReportOptions options;
     options.groundtruth = args->groundtruth;
     options.viz = ctx.config.viz;
-    const BuiltReport report =
-        is_map_file(args->run_dir)
-            ? build_report(run_folder_of_map(args->run_dir, ctx.config.slam.output),
-                           "dfslam map " + std::filesystem::path(args->run_dir).filename().string(), options)
-            : build_report(args->run_dir, options);
+    const BuiltReport report = build_report_of_run_or_map(args->run_dir, ctx.config.slam.output, options);
     if (!report.three_missing.empty())
       std::cerr << "dfslam report: warning: the 3-D view is unavailable: " << report.three_missing << "\n";
     if (!report.groundtruth)

@@ -34,4 +34,10 @@ RunFolder run_folder_of_map(const std::filesystem::path& file, const OutputOptio
   return run;
 }
 
+BuiltReport build_report_of_run_or_map(const std::filesystem::path& path, const OutputOptions& output,
+                                       const ReportOptions& options) {
+  if (!is_map_file(path)) return build_report(path, options);
+  return build_report(run_folder_of_map(path, output), "dfslam map " + path.filename().string(), options);
+}
+
 }  // namespace df::app

@@ -8,6 +8,7 @@
 
 #include "slam/slam_options.h"
 #include "viz/run_folder.h"
+#include "viz/run_report.h"
 
 namespace df::app {
 
@@ -16,5 +17,9 @@ bool is_map_file(const std::filesystem::path& path);
 
 /// Loads the map file (InputError naming it when it is not a valid map) and builds its run view.
 RunFolder run_folder_of_map(const std::filesystem::path& file, const OutputOptions& output);
+
+/// The report of a run folder, or of a map file (titled "dfslam map NAME").
+BuiltReport build_report_of_run_or_map(const std::filesystem::path& path, const OutputOptions& output,
+                                       const ReportOptions& options);
 
 }  // namespace df::app
