@@ -153,7 +153,11 @@ TEST(LiveView, VanishingClientsDoNotStopTheRunAndALateClientGetsTheWholeMap) {
   }
   ASSERT_GT(port, 0) << "no URL printed";
   // The first poll starts the run (--view-wait); then clients come and go while it runs.
-  ASSERT_EQ(http_get(port, "/api/version?since=0").status, 200);
+  if (http_get(port, "/api/version?since=0").status != 200) {
+    run.signal(SIGTERM);
+    const RunResult r = run.wait();
+    FAIL() << "the first poll of port " << port << " got no answer; the run said: " << r.all();
+  }
   int vanished = 0;
   while (!fs::exists(out / "summary.json") && vanished < 400) {
     for (const char* target : {"/three.min.js", "/live/state.json", "/live/frame.jpg", "/api/version?since=0"})
