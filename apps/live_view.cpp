@@ -244,9 +244,11 @@ void LiveView::publish(System& system, const RunProgress& progress, const ImageR
 }
 
 void LiveView::set_groundtruth(Trajectory groundtruth) {
-  // In time order, so that the line drawn from it follows the camera.
-  std::stable_sort(groundtruth.begin(), groundtruth.end(),
-                   [](const StampedPose& a, const StampedPose& b) { return a.timestamp < b.timestamp; });
+  // In time order, so that the line drawn from it follows the camera. std::sort, not stable_sort:
+  // stable_sort's temporary buffer is not aligned for Eigen's vectorised members of SE3d (it
+  // crashed with AVX-512 moves).
+  std::sort(groundtruth.begin(), groundtruth.end(),
+            [](const StampedPose& a, const StampedPose& b) { return a.timestamp < b.timestamp; });
   groundtruth_ = std::move(groundtruth);
 }
 
