@@ -14,21 +14,20 @@ RunFolder run_folder_of_map(const std::filesystem::path& file, const OutputOptio
   run.trajectory = map_trajectory(m);
   run.keyframes = map_keyframe_trajectory(m);
   run.map = map_point_cloud(m, output);
+  const MapInfo info = map_info(m);  // the counts `dfslam map info` prints
   int lost = 0, relocalised = 0, one_way = 0;
   for (const FrameRecord& r : m.records) lost += r.lost, relocalised += r.relocalised, one_way += r.one_way;
-  int loops = 0;
-  for (const SavedPair& p : m.pairs) loops += p.loop;
   const PinholeCamera& c = m.camera;
   run.summary = {
       {"map_file", file.string()},
       {"factors", m.factors},
-      {"frames", m.records.size()},
-      {"tracked", run.trajectory.size()},
-      {"keyframes", m.keyframes.size()},
+      {"frames", info.frames},
+      {"tracked", info.tracked},
+      {"keyframes", info.keyframes},
       {"one_way_frames", one_way},
       {"lost", lost},
       {"relocalised", relocalised},
-      {"loop_pairs", loops},
+      {"loop_pairs", info.loop_pairs},
       {"camera", {{"fx", c.fx}, {"fy", c.fy}, {"cx", c.cx}, {"cy", c.cy}, {"width", c.width}, {"height", c.height}}},
   };
   return run;
