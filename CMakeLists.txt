@@ -16,6 +16,10 @@ option(DFSLAM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(DFSLAM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DFSLAM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
+# Spins of an idle OpenMP thread before it sleeps: the dfslam program sets it for itself
+# (apps/openmp_spin.h) and ctest for the test programs (cmake/DfslamModule.cmake).
+set(DFSLAM_GOMP_SPINCOUNT 1000)
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(DfslamModule)
 

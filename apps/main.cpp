@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "apps/commands.h"
+#include "apps/openmp_spin.h"
 #include "apps/thread_budget.h"
 #include "core/error.h"
 #include "io/config_file.h"
@@ -16,7 +17,10 @@
 
 int main(int argc, char** argv) {
   using namespace df;
-  // First, before any thread exists: an interrupted run removes its unfinished output folders.
+  // First of all: bounded OpenMP spinning, so that a busy neighbour process does not slow the
+  // network twentyfold (this may re-execute the program once).
+  app::bound_openmp_spinning(argv);
+  // Before any thread exists: an interrupted run removes its unfinished output folders.
   install_interrupt_cleanup();
   CLI::App app{"dfslam: dense monocular SLAM with a learned depth prior (DeepFactors), on the CPU"};
   app.require_subcommand(1);
@@ -33,6 +37,7 @@ int main(int argc, char** argv) {
   // Runs after the command line is parsed and before the chosen subcommand runs.
   app.parse_complete_callback([&] {
     spdlog::set_level(spdlog::level::from_str(log_level));
+    spdlog::debug("OpenMP waiting: {}", app::openmp_waiting_settings());
     if (!config_path.empty()) load_options_file(config_path, ctx.config);
     check_option_ranges(ctx.config);  // the file's values are checked as read; this catches the defaults
     app::apply_thread_budget(ctx.config);

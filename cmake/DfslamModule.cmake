@@ -31,5 +31,8 @@ function(dfslam_test name)
   target_link_libraries(test_${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_${name} PRIVATE
     DFSLAM_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
-  gtest_discover_tests(test_${name} PROPERTIES LABELS ${name} DISCOVERY_TIMEOUT 60)
+  # GOMP_SPINCOUNT as the dfslam program sets it for itself (apps/openmp_spin.h): under ctest -j2
+  # libgomp's default spinning made two network-using tests slow each other down twentyfold.
+  gtest_discover_tests(test_${name} PROPERTIES LABELS ${name} ENVIRONMENT GOMP_SPINCOUNT=${DFSLAM_GOMP_SPINCOUNT}
+                       DISCOVERY_TIMEOUT 60)
 endfunction()

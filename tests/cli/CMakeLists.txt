@@ -6,6 +6,7 @@ list(APPEND test_sources ${CMAKE_CURRENT_SOURCE_DIR}/../viz/http_probe.cpp)  # t
 dfslam_test(cli SOURCES ${test_sources} DEPS df::io df::core nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE DFSLAM_PROGRAM="$<TARGET_FILE:dfslam>"
                                             DFSLAM_CLI_FIXTURES="${CMAKE_CURRENT_BINARY_DIR}/fixtures"
-                                            DFSLAM_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
+                                            DFSLAM_MODEL_DIR="${PROJECT_SOURCE_DIR}/models"
+                                            DFSLAM_GOMP_SPINCOUNT="${DFSLAM_GOMP_SPINCOUNT}")
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(test_cli dfslam)
