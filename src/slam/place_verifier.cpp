@@ -1,5 +1,7 @@
 #include "slam/place_verifier.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -35,6 +37,8 @@ std::optional<PlaceMatch> PlaceVerifier::verify(const FrameFeatures& features, c
   if (features.size() < options_.min_pnp_inliers || cf.size() < options_.min_pnp_inliers)
     return fail(PlaceRejection::kFewMatches);
   const std::vector<Match> matches = match_descriptors(features.descriptors, cf.descriptors, matching_);
+  spdlog::debug("place verification against keyframe {}: {} and {} features, {} matches", candidate.id(),
+                features.size(), cf.size(), matches.size());
   if (int(matches.size()) < options_.min_pnp_inliers) return fail(PlaceRejection::kFewMatches);
 
   // The candidate's keypoints in 3D, from the depth of the snapshot tracking will use.

@@ -46,6 +46,18 @@ nlohmann::json run_summary(System& system, const RunReport& report, const std::o
   j["one_way_marginalised"] = m.marginalised;
   j["lost"] = system.lost();
   j["relocalised"] = system.relocalised();
+  // Each relocalisation: the frame, how many frames just before it were lost, and which path found it.
+  nlohmann::json relocalisations = nlohmann::json::array();
+  int lost_run = 0;
+  for (const FrameRecord& r : system.records()) {
+    if (r.relocalised)
+      relocalisations.push_back({{"frame", r.id},
+                                 {"lost_frames_before", lost_run},
+                                 {"by", to_string(r.relocalised_by)},
+                                 {"keyframe", r.keyframe}});
+    lost_run = r.lost ? lost_run + 1 : 0;
+  }
+  j["relocalisations"] = relocalisations;
   j["dropped"] = report.dropped;
   j["skipped"] = report.skipped;
   j["interrupted"] = report.interrupted;

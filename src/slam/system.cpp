@@ -20,6 +20,16 @@
 #include "track/relocaliser.h"
 
 namespace df {
+
+const char* to_string(Relocalisation r) {
+  switch (r) {
+    case Relocalisation::kNone: return "none";
+    case Relocalisation::kAppearance: return "appearance";
+    case Relocalisation::kAlignment: return "alignment";
+  }
+  return "?";
+}
+
 namespace {
 
 
@@ -251,6 +261,7 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
       best = m->track;
       snap = m->snapshot;
       r.relocalised = true;
+      r.relocalised_by = Relocalisation::kAppearance;
       r.keyframe = m->keyframe;
     }
   }
@@ -258,6 +269,7 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
     const int kf = relocalise_by_alignment(frame, best, snap);
     if (kf >= 0) {
       r.relocalised = true;
+      r.relocalised_by = Relocalisation::kAlignment;
       r.keyframe = kf;
     }
   }
@@ -505,11 +517,18 @@ void System::relocalise_in_map(const SlamFrame& frame, FrameRecord& r) {
       best = m->track;
       snap = m->snapshot;
       kf = m->keyframe;
+      r.relocalised_by = Relocalisation::kAppearance;
     }
   }
-  if (kf < 0) kf = relocalise_by_alignment(frame, best, snap);
+  if (kf < 0) {
+    kf = relocalise_by_alignment(frame, best, snap);
+    r.relocalised_by = Relocalisation::kAlignment;
+  }
   r.lost = kf < 0;
-  if (r.lost) return;
+  if (r.lost) {
+    r.relocalised_by = Relocalisation::kNone;
+    return;
+  }
   r.relocalised = true;
   r.keyframe = kf;
   r.inlier_ratio = best.inlier_ratio;

@@ -55,6 +55,10 @@ struct SystemConfig {
   PlaceOptions place;  ///< the vocabulary and database of global loops and relocalisation (slam.loops)
 };
 
+/// How a lost frame found the map again.
+enum class Relocalisation { kNone, kAppearance, kAlignment };
+const char* to_string(Relocalisation r);  ///< "none", "appearance", "alignment"
+
 /// What happened to one frame.
 struct FrameRecord {
   int id = 0;
@@ -63,6 +67,9 @@ struct FrameRecord {
   SE3d T_kc;              ///< its pose relative to that keyframe
   bool lost = false;      ///< not tracked: it has no pose in the trajectory
   bool relocalised = false;
+  /// Which relocalisation found it (kNone unless relocalised; not kept in saved maps): the place
+  /// database's candidates (BRISK, PnP, tracking) or the all-keyframe low-resolution alignment.
+  Relocalisation relocalised_by = Relocalisation::kNone;
   bool new_keyframe = false;  ///< this frame became keyframe `keyframe`
   bool one_way = false;       ///< handed to the mapper as a one-way frame
   bool textureless = false;   ///< too little image gradient to track (black, saturated, blank)

@@ -122,6 +122,12 @@ TEST(MapCli, LocalisationUsesTheMapWithoutChangingIt) {
   EXPECT_EQ(b["keyframes"], a["keyframes"]);  // nothing added
   EXPECT_EQ(b["one_way_frames"], 0);
   EXPECT_GE(b["relocalised"].get<int>(), 1);
+  // The first frame found its place in the loaded map: summary.json says how.
+  ASSERT_EQ(b["relocalisations"].size(), std::size_t(b["relocalised"].get<int>()));
+  EXPECT_EQ(b["relocalisations"][0]["frame"], 0);
+  EXPECT_EQ(b["relocalisations"][0]["lost_frames_before"], 0);
+  const std::string by = b["relocalisations"][0]["by"];
+  EXPECT_TRUE(by == "appearance" || by == "alignment") << by;
   EXPECT_EQ(b["localize"], true);
   EXPECT_TRUE(slurp(s.map) == before);
   // --localize needs a map, and does not save one.

@@ -4,6 +4,8 @@
 // earlier place outside the active window) relocalises within five frames, back on the map.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <functional>
 #include <map>
@@ -153,6 +155,10 @@ TEST(LoopClosure, AKidnappedCameraRelocalisesWithinFiveFrames) {
   ASSERT_GE(recovered, 0) << "never relocalised";
   EXPECT_LT(recovered - (kCut + kBlack), 5);
   EXPECT_TRUE(rec[std::size_t(recovered)].relocalised);
+  EXPECT_NE(rec[std::size_t(recovered)].relocalised_by, Relocalisation::kNone);
+  std::printf("kidnapped camera: relocalised %d frames after the cut (frame %d, by %s, keyframe %d)\n",
+              recovered - (kCut + kBlack), recovered, to_string(rec[std::size_t(recovered)].relocalised_by),
+              rec[std::size_t(recovered)].keyframe);
   for (int i = recovered; i < n; ++i) EXPECT_FALSE(rec[std::size_t(i)].lost) << i;
   // Back on the same map: the error of the frames after the cut, in the alignment of the whole
   // run, within twice that of the frames before it.
