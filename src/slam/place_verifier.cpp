@@ -34,8 +34,11 @@ std::optional<PlaceMatch> PlaceVerifier::verify(const FrameFeatures& features, c
     return std::nullopt;
   };
   const FrameFeatures& cf = candidate.features();
-  if (features.size() < options_.min_pnp_inliers || cf.size() < options_.min_pnp_inliers)
+  if (features.size() < options_.min_pnp_inliers || cf.size() < options_.min_pnp_inliers) {
+    spdlog::debug("place verification against keyframe {}: {} and {} features, too few to match", candidate.id(),
+                  features.size(), cf.size());
     return fail(PlaceRejection::kFewMatches);
+  }
   const std::vector<Match> matches = match_descriptors(features.descriptors, cf.descriptors, matching_);
   spdlog::debug("place verification against keyframe {}: {} and {} features, {} matches", candidate.id(),
                 features.size(), cf.size(), matches.size());
