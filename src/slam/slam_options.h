@@ -16,12 +16,25 @@ struct KeyframeSelectionOptions {
   double max_translation_ratio = 0.06;
   double max_rotation_deg = 10;        ///< [deg] rotation from the keyframe beyond which: a new keyframe
   int min_frames_between = 2;          ///< frames tracked at least between two keyframes
+  /// After this many tracked frames a new keyframe is made whatever the pose says (0: never). A
+  /// translation the tracker takes for a rotation stays under both pose thresholds while the
+  /// frames drift from the truth (a 600-frame loop: 33 frames, errors up to 15 cm; 15 lowered the
+  /// ATE on 4 of 7 sequences, left 2 unchanged and raised it on one; docs/slam.md, "A keyframe at
+  /// least every 15 frames").
+  int max_frames_between = 15;
+  /// … provided the camera has moved at least this fraction of max_translation_ratio or of
+  /// max_rotation_deg from its keyframe: a camera at rest makes no keyframes.
+  double max_frames_min_motion = 0.25;
   void visit(OptionsVisitor& v) {
     v.field("min_inlier_ratio", min_inlier_ratio, "tracking inlier ratio below which a new keyframe is made", Range::probability());
     v.field("max_translation_ratio", max_translation_ratio,
             "translation from the keyframe over its median depth beyond which a new keyframe is made", Range::above(0));
     v.field("max_rotation_deg", max_rotation_deg, "rotation from the keyframe [deg] beyond which a new keyframe is made", Range::above_up_to(0, 180));
     v.field("min_frames_between", min_frames_between, "fewest tracked frames between two keyframes", Range::between(0, 1000));
+    v.field("max_frames_between", max_frames_between, "tracked frames after which a new keyframe is made (0: no limit)",
+            Range::between(0, 100000));
+    v.field("max_frames_min_motion", max_frames_min_motion,
+            "... if the camera moved this fraction of the translation or rotation threshold", Range::probability());
   }
 };
 

@@ -331,8 +331,12 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
       const auto s = keyframes()[r.keyframe]->snapshot();
       const KeyframeSelectionOptions& ks = config_.slam.keyframes;
       const double ratio = r.T_kc.translation().norm() / std::max(1e-3, s->median_depth);
+      const double angle = rotation_deg(r.T_kc);
+      const bool moved = ratio > ks.max_frames_min_motion * ks.max_translation_ratio ||
+                         angle > ks.max_frames_min_motion * ks.max_rotation_deg;
       const bool need = r.inlier_ratio < ks.min_inlier_ratio || ratio > ks.max_translation_ratio ||
-                        rotation_deg(r.T_kc) > ks.max_rotation_deg;
+                        angle > ks.max_rotation_deg ||
+                        (ks.max_frames_between > 0 && frames_since_keyframe_ >= ks.max_frames_between && moved);
       if (need && frames_since_keyframe_ >= ks.min_frames_between && !localize_) {
         const SE3d T_wc = s->T_wk * r.T_kc;
         auto kf = make_keyframe(frame, T_wc);
