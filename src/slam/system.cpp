@@ -515,25 +515,23 @@ void System::relocalise_in_map(const SlamFrame& frame, FrameRecord& r) {
   best.lost = true;
   std::shared_ptr<const TrackingSnapshot> snap;
   int kf = -1;
+  Relocalisation by = Relocalisation::kAppearance;
   if (appearance_) {
     const std::optional<PlaceMatch> m = appearance_->relocalise(frame, keyframes());
     if (m && m->track.inlier_ratio >= config_.slam.front_end.relocalisation_min_inlier_ratio) {
       best = m->track;
       snap = m->snapshot;
       kf = m->keyframe;
-      r.relocalised_by = Relocalisation::kAppearance;
     }
   }
   if (kf < 0) {
     kf = relocalise_by_alignment(frame, best, snap);
-    r.relocalised_by = Relocalisation::kAlignment;
+    by = Relocalisation::kAlignment;
   }
   r.lost = kf < 0;
-  if (r.lost) {
-    r.relocalised_by = Relocalisation::kNone;
-    return;
-  }
+  if (r.lost) return;
   r.relocalised = true;
+  r.relocalised_by = by;
   r.keyframe = kf;
   r.inlier_ratio = best.inlier_ratio;
   r.error = best.error;

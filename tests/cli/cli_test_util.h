@@ -33,21 +33,37 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
+/// Changes to the test's environment for a started program: "NAME=VALUE" sets NAME, "NAME" removes it.
+using EnvironmentChanges = std::vector<std::string>;
+
 /// A started dfslam process; its output goes to files in `scratch`.
 class Process {
  public:
-  Process(const std::vector<std::string>& args, const std::filesystem::path& scratch)
+  Process(const std::vector<std::string>& args, const std::filesystem::path& scratch,
+          const EnvironmentChanges& env_changes = {})
       : out_(scratch / ("stdout." + std::to_string(counter()))), err_(scratch / ("stderr." + std::to_string(counter()++))) {
     std::vector<std::string> argv_s = {DFSLAM_PROGRAM};
     argv_s.insert(argv_s.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& a : argv_s) argv.push_back(a.data());
     argv.push_back(nullptr);
+    std::vector<std::string> env_s;
+    for (char** e = environ; *e != nullptr; ++e) {
+      const std::string entry = *e, name = entry.substr(0, entry.find('='));
+      const bool changed = std::any_of(env_changes.begin(), env_changes.end(),
+                                       [&](const std::string& c) { return c.substr(0, c.find('=')) == name; });
+      if (!changed) env_s.push_back(entry);
+    }
+    for (const std::string& c : env_changes)
+      if (c.find('=') != std::string::npos) env_s.push_back(c);
+    std::vector<char*> envp;
+    for (std::string& e : env_s) envp.push_back(e.data());
+    envp.push_back(nullptr);
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, 1, out_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&fa, 2, err_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int rc = posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ);
+    const int rc = posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), envp.data());
     posix_spawn_file_actions_destroy(&fa);
     if (rc != 0) ADD_FAILURE() << "cannot start " << DFSLAM_PROGRAM;
   }
@@ -73,8 +89,9 @@ class Process {
   pid_t pid_ = -1;
 };
 
-inline RunResult run_dfslam(const std::vector<std::string>& args, const TempDir& scratch) {
-  return Process(args, scratch.path()).wait();
+inline RunResult run_dfslam(const std::vector<std::string>& args, const TempDir& scratch,
+                            const EnvironmentChanges& env_changes = {}) {
+  return Process(args, scratch.path(), env_changes).wait();
 }
 
 /// Folders beside `target` whose names start with "NAME.partial-": unfinished outputs.

@@ -4,9 +4,8 @@
 // earlier place outside the active window) relocalises within five frames, back on the map.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <optional>
