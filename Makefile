@@ -29,13 +29,16 @@ test-sanitize: setup
 
 # The slam tests (snapshots under concurrent tracking and mapping, the realtime system) under
 # ThreadSanitizer. Not in CI (a second full build): run it when touching the system's threads.
+# libgomp is not built with TSan, so the barriers of an OpenMP region are invisible to it and its
+# workers' writes "race" with the code after the region: OMP_THREAD_LIMIT=1 runs every region on
+# the thread that opens it, and what TSan checks is dfslam's own threads (tracking, mapping).
 test-tsan: setup
 	@[ -f $(TSAN_BUILD)/build.ninja ] || cmake -S . -B $(TSAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
-	  -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread -DDFSLAM_BUILD_BENCH=OFF
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DDFSLAM_TSAN=ON -DDFSLAM_BUILD_BENCH=OFF
 	cmake --build $(TSAN_BUILD) --parallel $(JOBS) --target test_slam
-	TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$(CURDIR)/tests/slam/tsan.supp" $(TSAN_BUILD)/tests/slam/test_slam \
-	  --gtest_filter='MapKeyframe.*:System.RealtimeModeMapsOnItsOwnThread:System.MultiFrameInitialisationInRealtimeMode*'
+	TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$(CURDIR)/tests/slam/tsan.supp" \
+	  OMP_THREAD_LIMIT=1 ctest --test-dir $(TSAN_BUILD) --output-on-failure -j $(JOBS) \
+	  -R '^(MapKeyframe\.|System\.RealtimeModeMapsOnItsOwnThread|System\.MultiFrameInitialisationInRealtimeMode)'
 
 # The HTML report of a run folder: make report RUN=runs/r1 [REPORT=runs/r1/report.html]
 RUN ?= demo_output

@@ -181,7 +181,7 @@ void print_run_result(const RunResult& r, std::FILE* out) {
     std::fprintf(out, "started by a multi-frame initialisation (%d keyframes optimised together)\n",
                  s["initial_keyframes"].get<int>());
   std::fprintf(out, "wall %.2f s, %.1f frames/s; median / p95 [ms]:", s["wall_s"].get<double>(), s["fps"].get<double>());
-  for (const char* stage : {"rectify", "track", "network", "features", "mapping"}) {
+  for (const char* stage : {"rectify", "track", "network", "features", "mapping", "retrack"}) {
     const auto& t = s["timing_ms"][stage];
     std::fprintf(out, " %s %.2f / %.2f", stage, t["median"].get<double>(), t["p95"].get<double>());
   }

@@ -46,6 +46,7 @@ nlohmann::json run_summary(System& system, const RunReport& report, const std::o
   j["one_way_marginalised"] = m.marginalised;
   j["lost"] = system.lost();
   j["relocalised"] = system.relocalised();
+  j["retracked"] = system.retracked();
   // Each relocalisation: the frame, how many frames just before it were lost, and which path found it.
   nlohmann::json relocalisations = nlohmann::json::array();
   int lost_run = 0;
@@ -92,7 +93,8 @@ nlohmann::json run_summary(System& system, const RunReport& report, const std::o
   };
   j["timing_ms"] = {{"rectify", stage(report.rectify_ms)}, {"track", stage(t.track)},
                     {"network", stage(t.network)},         {"mapping", stage(t.mapping)},
-                    {"features", stage(t.features)},       {"snapshot", stage(t.snapshot)}};
+                    {"features", stage(t.features)},       {"snapshot", stage(t.snapshot)},
+                    {"retrack", stage(t.retrack)}};
   j["mapping_breakdown_ms"] = {{"linearize", m.solver.linearize},   {"assemble", m.solver.assemble},
                                 {"factorize", m.solver.factorize},   {"solve", m.solver.solve},
                                 {"evaluate", m.solver.evaluate},     {"structure", m.solver.structure},

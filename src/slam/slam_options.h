@@ -128,6 +128,13 @@ struct FrontEndOptions {
   /// A relocalised pose needs this inlier ratio at full resolution (stricter than tracking's
   /// lost test: a wrong relocalisation puts the rest of the run in the wrong place).
   double relocalisation_min_inlier_ratio = 0.6;
+  /// A frame is tracked against its keyframe's depth as it is then: for the newest keyframe that is
+  /// still the network's prediction. So each tracked frame is kept and tracked again (from its
+  /// pose at the current map) once its keyframe has left the active window, its depth refined by
+  /// the keyframes after it, and at the end of the run; the trajectory takes the second pose.
+  bool retrack = true;
+  int retrack_per_frame = 2;      ///< re-trackings at most per new frame (spreads the work)
+  int retrack_max_pending = 300;  ///< frames kept at most (memory): past it the oldest is re-tracked at once
   void visit(OptionsVisitor& v) {
     v.field("motion_model", motion_model, "start tracking from the constant-velocity prediction");
     v.field("rotation_hypothesis_deg", rotation_hypothesis_deg,
@@ -144,6 +151,11 @@ struct FrontEndOptions {
             "keyframes whose coarse relocalisation is refined at full resolution", Range::between(1, 1000));
     v.field("relocalisation_min_inlier_ratio", relocalisation_min_inlier_ratio,
             "inlier ratio a relocalised pose needs at full resolution", Range::probability());
+    v.field("retrack", retrack,
+            "track each frame again once its keyframe's depth is refined (left the active window; end of run)");
+    v.field("retrack_per_frame", retrack_per_frame, "re-trackings at most per new frame", Range::between(1, 1000));
+    v.field("retrack_max_pending", retrack_max_pending,
+            "frames kept for re-tracking at most; past it the oldest is re-tracked at once", Range::between(1, 100000));
   }
 };
 

@@ -363,11 +363,14 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
     }
     records_.push_back(r);
     last_tracked_ = int(records_.size()) - 1;
+    if (config_.slam.front_end.retrack && !localize_ && !r.new_keyframe)
+      retrack_pending_.push_back({int(records_.size()) - 1, frame});
   }
   {
     std::lock_guard<std::mutex> lock(timing_mutex_);
     timings_.track.push_back(track_ms);
   }
+  retrack_due(config_.slam.front_end.retrack_per_frame);
   if (mode_ == RunMode::kOffline) offline_mapping();
   return records_.back();
 }
@@ -453,6 +456,34 @@ void System::finish() {
     offline_mapping();
   }
   if (!mapper_.keyframes().empty() && !localize_) mapper_.finish(config_.slam.mapping.iterations_new_keyframe * 3);
+  retrack_due(0, /*all=*/true);
+}
+
+void System::retrack_due(int budget, bool all) {
+  const FrontEndOptions& fe = config_.slam.front_end;
+  const int first_active = int(keyframes().size()) - config_.slam.mapping.active_window;
+  for (int done = 0; !retrack_pending_.empty() && (all || done < budget); ++done) {
+    const PendingRetrack p = retrack_pending_.front();
+    FrameRecord& r = records_[std::size_t(p.record)];
+    if (!all && r.keyframe >= first_active && int(retrack_pending_.size()) <= fe.retrack_max_pending) break;
+    retrack_pending_.pop_front();
+    const auto t0 = StageClock::now();
+    std::shared_ptr<const TrackingSnapshot> snap;
+    {
+      std::lock_guard<std::mutex> lock(keyframes_mutex_);
+      snap = keyframes_[r.keyframe]->snapshot();
+    }
+    // From the pose at the current map (T_kc kept), against the keyframe's current depth; a
+    // second tracking that fails or fits clearly worse leaves the first.
+    const TrackResult t = tracker_.track(*snap->problem, p.frame->pyramid, snap->T_wk * r.T_kc);
+    if (!t.lost && t.inlier_ratio >= r.inlier_ratio - fe.max_inlier_drop) {
+      r.T_kc = snap->T_wk.inverse() * t.T_wc;
+      r.retracked = true;
+      ++retracked_;
+    }
+    std::lock_guard<std::mutex> lock(timing_mutex_);
+    timings_.retrack.push_back(ms_since(t0));
+  }
 }
 
 Trajectory System::trajectory() const {

@@ -74,6 +74,7 @@ struct FrameRecord {
   bool one_way = false;       ///< handed to the mapper as a one-way frame
   bool textureless = false;   ///< too little image gradient to track (black, saturated, blank)
   bool initial = false;       ///< one of the keyframes of a multi-frame initialisation
+  bool retracked = false;     ///< T_kc is from the second tracking (slam.front_end.retrack)
   double inlier_ratio = 0;
   double error = 0;
 };
@@ -81,6 +82,7 @@ struct FrameRecord {
 /// Wall-clock time per stage [ms], one entry per occurrence.
 struct StageTimings {
   std::vector<double> track, network, features, mapping, snapshot;
+  std::vector<double> retrack;  ///< one entry per re-tracked frame (slam.front_end.retrack)
 };
 
 class System {
@@ -131,6 +133,10 @@ class System {
   const StageTimings& timings() const { return timings_; }
   int lost() const { return lost_; }
   int relocalised() const { return relocalised_; }
+  /// Frames whose pose is from the second tracking against their refined keyframe.
+  int retracked() const { return retracked_; }
+  /// Frames kept for re-tracking now (at most slam.front_end.retrack_max_pending; 0 after finish()).
+  int retrack_pending() const { return int(retrack_pending_.size()); }
   /// How the map started: "single" (one frame's prediction), "multi" (slam.init), or "" before
   /// the first keyframe and for a loaded map.
   const std::string& initialisation() const { return initialisation_; }
@@ -169,6 +175,9 @@ class System {
   void offline_mapping();
   void mapping_loop();
   SE3d world_pose(const FrameRecord& r) const;  ///< at the current snapshots
+  /// Re-tracks kept frames (slam.front_end.retrack) whose keyframe left the active window, or past
+  /// retrack_max_pending, at most `budget` of them (all pending ones with `all`).
+  void retrack_due(int budget, bool all = false);
 
   SystemConfig config_;
   const net::DepthNet& net_;
@@ -196,6 +205,12 @@ class System {
   std::mutex timing_mutex_;
 
   std::vector<FrameRecord> records_;
+  struct PendingRetrack {
+    int record;  ///< index into records_
+    std::shared_ptr<const SlamFrame> frame;
+  };
+  std::deque<PendingRetrack> retrack_pending_;  ///< tracking thread's, in record order
+  int retracked_ = 0;
   std::optional<int> last_tracked_;     ///< index into records_ of the last tracked frame
   std::optional<SE3d> velocity_;        ///< T_{prev-1}⁻¹ · T_prev
   int frames_since_keyframe_ = 0;

@@ -6,6 +6,12 @@ dfslam_module(synth
   SOURCES ${synth_sources}
   PUBLIC_DEPS df::core df::io
   PRIVATE_DEPS embree opencv_core opencv_imgproc Threads::Threads)
+# The generator only makes test data: under ThreadSanitizer (make test-tsan) it held the slam
+# tests' fixtures for many minutes, so it is left uninstrumented (its threads still start and join
+# through the intercepted pthread calls, which order its writes before the tests read them).
+if(DFSLAM_TSAN)
+  target_compile_options(df_synth PRIVATE -fno-sanitize=thread)
+endif()
 # Real furniture (furniture_catalog.h): Debian's tinyobjloader (OBJ/MTL) and minizip (.sh3f zip
 # catalogues). Optional: without them the catalogue is empty and scenes keep procedural furniture.
 find_package(tinyobjloader QUIET)

@@ -169,6 +169,41 @@ TEST(System, StartsAndHoldsStillWhenTheCameraDoesNotMove) {
   }
 }
 
+TEST(System, TrackedFramesAreTrackedAgainOnceTheirKeyframeIsRefined) {
+  // slam.front_end.retrack: a frame waits until its keyframe has left the active window (or the
+  // pending bound is reached), then takes the pose of a second tracking; after finish() all have.
+  const auto seq = open_sequence(test::generated_sequence("office", "loop", kFrames, 11), IoOptions());
+  SystemConfig config = test::test_config();
+  config.slam.mapping.active_window = 2;
+  config.slam.front_end.retrack_max_pending = 6;
+  System system(config, test::shipped_network(), RunMode::kOffline);
+  const FramePipeline pipeline(seq->calibration().colour, system.camera(), system.frame_levels());
+  for (int i = 0; i < 50; ++i) {
+    system.add_frame(pipeline.process(i, 0.1 * i, seq->load(std::size_t(i)).colour, "test"));
+    EXPECT_LE(system.retrack_pending(), 6) << i;
+  }
+  EXPECT_GT(system.retracked(), 0);  // during the run, not only at its end
+  system.finish();
+  EXPECT_EQ(system.retrack_pending(), 0);
+  int frames = 0, flagged = 0;
+  for (const FrameRecord& r : system.records()) {
+    if (r.new_keyframe) {
+      EXPECT_FALSE(r.retracked) << r.id;  // a keyframe's pose is the map's
+    }
+    frames += !r.lost && !r.new_keyframe;
+    flagged += r.retracked;
+  }
+  EXPECT_EQ(flagged, system.retracked());
+  // Only a second tracking that is lost or fits clearly worse keeps the first pose.
+  EXPECT_GE(flagged, frames * 9 / 10);
+  EXPECT_EQ(system.timings().retrack.size(), std::size_t(frames));
+
+  config.slam.front_end.retrack = false;
+  auto off = feed(*seq, 20, [](int) { return std::optional<std::pair<int, ImageRgb8>>(); }, config);
+  EXPECT_EQ(off->retracked(), 0);
+  EXPECT_TRUE(off->timings().retrack.empty());
+}
+
 TEST(System, FastRotationsKeepTracking) {
   // rpy motion at 3.5× its nominal 40°/s: up to ~4.7° per frame at 30 Hz, like TUM fr1/rpy.
   const std::string folder = test::generated_sequence("office", "rpy", 60, 5, 3.5);
