@@ -7,9 +7,9 @@ dfslam_module(net
 # libtorch's CMake config adds -D_GLIBCXX_USE_CXX11_ABI etc. through the torch target; keep them private.
 # The shipped weights are found in the source tree's models/ folder.
 target_compile_definitions(df_net PRIVATE DFSLAM_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
-# Under ThreadSanitizer (make test-tsan) the network's OpenMP kernels ran a prediction in minutes:
-# libgomp is not instrumented, so TSan cannot see their barriers anyway (tests/slam/tsan.supp), and
-# the network is only ever called from one thread (the tracking thread makes keyframes).
+# Under ThreadSanitizer (make test-tsan) the network's kernels took minutes per prediction, so they
+# are left uninstrumented: the network is only ever called from one thread (the tracking thread
+# makes the keyframes), so there is nothing of dfslam's threading in it to check.
 if(DFSLAM_TSAN)
   target_compile_options(df_net PRIVATE -fno-sanitize=thread)
 endif()
