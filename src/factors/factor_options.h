@@ -81,7 +81,11 @@ struct ReprojectionOptions {
 };
 
 struct CodePriorOptions {
-  double sigma = 1.0;  ///< the latent space is trained towards N(0, I)
+  /// The latent space is trained towards N(0, I), but 2 (a weaker prior) made the system's maps
+  /// better on every sequence measured: ATE 14.9 → 9.8 mm on the real TUM clip, 15.0 → 11.2 mm on
+  /// the generated corridor, 34.5 → 30.7 mm on the 600-frame loop (docs/slam.md, 2026-12-18); 4
+  /// was worse again on the real clip (16.2 mm).
+  double sigma = 2.0;
 
   void visit(OptionsVisitor& v) { v.field("sigma", sigma, "standard deviation of the zero-mean code prior", Range::above(0)); }
 };

@@ -45,7 +45,7 @@ TEST(FactorOptions, DefaultsAreTheDocumentedOnes) {
   EXPECT_DOUBLE_EQ(o.photometric.pixel_share, 0.35);
   EXPECT_EQ(o.geometric.samples, 1000);
   EXPECT_FALSE(o.geometric.resample);
-  EXPECT_DOUBLE_EQ(o.code_prior.sigma, 1.0);
+  EXPECT_DOUBLE_EQ(o.code_prior.sigma, 2.0);
   // Level 0 (256×192) on both threads, coarser levels on one.
   EXPECT_EQ(o.photometric.threads_for(256 * 192), 2);
   EXPECT_EQ(o.photometric.threads_for(128 * 96), 1);

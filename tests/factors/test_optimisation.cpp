@@ -41,7 +41,8 @@ TEST(Optimisation, PhotometricAndGeometricFactorsRecoverThePoses) {
   go.relinearize_threshold_vector = 0;
   go.max_iterations_per_update = 15;
   IncrementalSolver solver(go);
-  const CodePriorOptions code_prior;  // codes free to move, N(0, 1)
+  CodePriorOptions code_prior;  // codes free to move, N(0, 1)
+  code_prior.sigma = 1.0;
   std::vector<std::shared_ptr<const Factor>> fixed{make_pose_prior(Key::keyframe_pose(0), views.T_wc[0])};
   for (int k = 0; k < n; ++k) fixed.push_back(make_code_prior(Key::keyframe_code(k), kCode, code_prior));
   solver.update(fixed, initial);
