@@ -459,9 +459,17 @@ void System::finish() {
   retrack_due(0, /*all=*/true);
 }
 
+int System::retracked() const {
+  return int(std::count_if(records_.begin(), records_.end(), [](const FrameRecord& r) { return r.retracked; }));
+}
+
 void System::retrack_due(int budget, bool all) {
   const FrontEndOptions& fe = config_.slam.front_end;
-  const int first_active = int(keyframes().size()) - config_.slam.mapping.active_window;
+  int first_active;
+  {
+    std::lock_guard<std::mutex> lock(keyframes_mutex_);
+    first_active = int(keyframes_.size()) - config_.slam.mapping.active_window;
+  }
   for (int done = 0; !retrack_pending_.empty() && (all || done < budget); ++done) {
     const PendingRetrack p = retrack_pending_.front();
     FrameRecord& r = records_[std::size_t(p.record)];
@@ -479,7 +487,6 @@ void System::retrack_due(int budget, bool all) {
     if (!t.lost && t.inlier_ratio >= r.inlier_ratio - fe.max_inlier_drop) {
       r.T_kc = snap->T_wk.inverse() * t.T_wc;
       r.retracked = true;
-      ++retracked_;
     }
     std::lock_guard<std::mutex> lock(timing_mutex_);
     timings_.retrack.push_back(ms_since(t0));

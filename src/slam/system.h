@@ -134,7 +134,7 @@ class System {
   int lost() const { return lost_; }
   int relocalised() const { return relocalised_; }
   /// Frames whose pose is from the second tracking against their refined keyframe.
-  int retracked() const { return retracked_; }
+  int retracked() const;
   /// Frames kept for re-tracking now (at most slam.front_end.retrack_max_pending; 0 after finish()).
   int retrack_pending() const { return int(retrack_pending_.size()); }
   /// How the map started: "single" (one frame's prediction), "multi" (slam.init), or "" before
@@ -210,7 +210,6 @@ class System {
     std::shared_ptr<const SlamFrame> frame;
   };
   std::deque<PendingRetrack> retrack_pending_;  ///< tracking thread's, in record order
-  int retracked_ = 0;
   std::optional<int> last_tracked_;     ///< index into records_ of the last tracked frame
   std::optional<SE3d> velocity_;        ///< T_{prev-1}⁻¹ · T_prev
   int frames_since_keyframe_ = 0;
