@@ -24,6 +24,13 @@ struct PhotometricOptions {
   /// and g but cost as much as the others. 0.35: twice as fast a system, TUM clip ATE 16.1 →
   /// 14.0 mm, generated loops 0–46 % worse (docs/slam.md, "Pixel share").
   double pixel_share = 0.35;
+  /// Leave out the pixels of i that are occluded in j: their point lies more than
+  /// occlusion_tolerance (relative) behind j's own decoded depth where it lands. The test needs
+  /// j's depth (keyframe pairs, not one-way frames) and a current estimate, so it is an explicit
+  /// step of the factor's owner (PhotometricFactor::without_occluded): the slam graph builder runs
+  /// it whenever a pair moves a level finer, `dfslam sfm` before each level.
+  bool mask_occlusions = false;
+  double occlusion_tolerance = 0.1;  ///< relative depth margin of the occlusion test (0.1: 10 % behind)
 
   void visit(OptionsVisitor& v) {
     v.field("huber_delta", huber_delta, "Huber threshold on intensity residuals [0..1]", Range::above(0));
@@ -38,6 +45,11 @@ struct PhotometricOptions {
     v.field("block_size", block_size, "pixels per Jacobian block in the Hessian accumulation, >= 1", Range::between(1, 1048576));
     v.field("pixel_share", pixel_share, "share of keyframe i's pixels used, largest gradient first (1: all)",
             Range::above_up_to(0, 1));
+    v.field("mask_occlusions", mask_occlusions,
+            "leave out pixels of i that lie behind keyframe j's decoded depth (tested when a pair moves a level finer)");
+    v.field("occlusion_tolerance", occlusion_tolerance,
+            "relative depth margin of the occlusion test: occluded when deeper than (1 + this) x j's depth",
+            Range::above(0));
   }
   /// The threads used for a level of `pixels` pixels.
   int threads_for(int pixels) const {

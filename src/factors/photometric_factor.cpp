@@ -77,6 +77,7 @@ PhotometricFactor::PhotometricFactor(Key pose_i, Key code_i, Key pose_j, std::sh
                      [&](int a, int b) { return g2[a] > g2[b] || (g2[a] == g2[b] && a < b); });
     pixels_.resize(static_cast<std::size_t>(keep));
     std::sort(pixels_.begin(), pixels_.end());  // memory order
+    every_pixel_ = false;
   }
   if (options_.uncertainty_power > 0 && li.has_uncertainty()) {
     // Relative confidence (b̄/b)^n with b̄ the geometric mean of b over the level: fixed per pixel,
@@ -159,6 +160,41 @@ Eigen::VectorXd PhotometricFactor::whitened_residuals(const Values& values) cons
     if (!s.residual(idx, &pt, &r, nullptr, nullptr)) continue;
     out[idx] = std::sqrt(weights_.empty() ? 1.0 : double(weights_[idx])) * r / options_.sigma;
   }
+  return out;
+}
+
+std::shared_ptr<PhotometricFactor> PhotometricFactor::without_occluded(const Values& values,
+                                                                     const Eigen::VectorXd& code_j) const {
+  // A new factor (Factor is not copyable) on the unmasked pixels: a mask replaces the previous one.
+  auto out = std::make_shared<PhotometricFactor>(keys()[0], keys()[1], keys()[2], i_, j_, level_, options_);
+  if (!j_->has_depth()) return out;
+  if (code_j.size() != j_->code_size())
+    throw std::invalid_argument("PhotometricFactor::without_occluded: code_j size differs from keyframe j's");
+  const PhotometricSetup<double> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
+  const ImageF pj = j_->proximity_image(level_, code_j);
+  const double margin = 1.0 + options_.occlusion_tolerance, a = j_->avg_depth();
+  const int count = out->used_pixels(), wj = pj.width();
+  std::vector<int> kept;
+  kept.reserve(static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    const int idx = out->pixel(k);
+    DepthWarp<double>::Point pt;
+    double r;
+    if (s.residual(idx, &pt, &r, nullptr, nullptr)) {
+      const BilinearStencil<double> st(pj.width(), pj.height(), pt.u, pt.v);
+      // The nearest surface of j around x̂: the largest valid proximity of the stencil.
+      double p_max = 0;
+      for (int c = 0; c < 4; ++c) {
+        const float p = pj.data()[(st.y0 + c / 2) * wj + st.x0 + c % 2];
+        if (valid_proximity(p)) p_max = std::max(p_max, double(p));
+      }
+      if (p_max > 0 && pt.q.z() > margin * proximity_to_depth(p_max, a)) continue;
+    }
+    kept.push_back(idx);
+  }
+  out->occluded_ = count - int(kept.size());
+  out->pixels_ = std::move(kept);
+  out->every_pixel_ = false;
   return out;
 }
 

@@ -37,6 +37,17 @@ class PhotometricFactor : public Factor {
   /// Pixels that contribute at `values`.
   int valid_pixels(const Values& values) const;
 
+  /// The same factor without the pixels of i that are occluded in j at `values` (the poses) and
+  /// `code_j` (j's code): those whose point q = T_ji·P lies deeper than (1 + occlusion_tolerance)
+  /// times j's depth where it lands, j's depth taken as the smallest decoded depth of the 2×2
+  /// stencil (conservative at depth edges, where residuals are unreliable anyway). Pixels where j's
+  /// depth is invalid stay. The mask is fixed, so error() and linearize() stay smooth functions of
+  /// the variables; the owner calls this again to refresh it (a new mask replaces the old one).
+  /// Without depth in j: an unmasked copy.
+  std::shared_ptr<PhotometricFactor> without_occluded(const Values& values, const Eigen::VectorXd& code_j) const;
+  /// Pixels left out by without_occluded() (0 for a factor built by the constructor).
+  int occluded_pixels() const { return occluded_; }
+
   int level() const { return level_; }
   int code_size() const { return i_->code_size(); }
   const PhotometricOptions& options() const { return options_; }
@@ -46,10 +57,12 @@ class PhotometricFactor : public Factor {
   int level_;
   PhotometricOptions options_;
   std::vector<float> weights_;  ///< per-pixel uncertainty weight; empty: all 1
-  std::vector<int> pixels_;     ///< the pixels used (options.pixel_share < 1); empty: every pixel
+  bool every_pixel_ = true;     ///< false: only pixels_ are used
+  std::vector<int> pixels_;     ///< the pixels used (pixel_share < 1, or occlusions masked)
+  int occluded_ = 0;
 
-  int used_pixels() const { return pixels_.empty() ? i_->level(level_).width() * i_->level(level_).height() : int(pixels_.size()); }
-  int pixel(int k) const { return pixels_.empty() ? k : pixels_[std::size_t(k)]; }
+  int used_pixels() const { return every_pixel_ ? i_->level(level_).width() * i_->level(level_).height() : int(pixels_.size()); }
+  int pixel(int k) const { return every_pixel_ ? k : pixels_[std::size_t(k)]; }
 };
 
 }  // namespace df

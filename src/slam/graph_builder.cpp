@@ -87,14 +87,17 @@ void GraphBuilder::add_geometric(Pair& p, Change& change) {
                 change);
 }
 
-void GraphBuilder::add_photometric(Pair& p, Change& change) {
-  change.factors.push_back(std::make_shared<PhotometricFactor>(p.a->pose_key(), p.a->code_key(), p.b->pose_key(),
-                                                               p.a->network(), p.b->network(), p.level,
-                                                               factors_.photometric));
+void GraphBuilder::add_photometric(Pair& p, Change& change, const Values* estimate) {
+  const bool mask = estimate != nullptr && factors_.photometric.mask_occlusions;
+  auto make = [&](const MapKeyframe& i, const MapKeyframe& j) -> std::shared_ptr<const Factor> {
+    auto f = std::make_shared<PhotometricFactor>(i.pose_key(), i.code_key(), j.pose_key(), i.network(), j.network(),
+                                                 p.level, factors_.photometric);
+    if (!mask) return f;
+    return f->without_occluded(*estimate, estimate->vector(j.code_key()));
+  };
+  change.factors.push_back(make(*p.a, *p.b));
   want(change, &p.pho_ab);
-  change.factors.push_back(std::make_shared<PhotometricFactor>(p.b->pose_key(), p.b->code_key(), p.a->pose_key(),
-                                                               p.b->network(), p.a->network(), p.level,
-                                                               factors_.photometric));
+  change.factors.push_back(make(*p.b, *p.a));
   want(change, &p.pho_ba);
 }
 
@@ -186,7 +189,7 @@ void GraphBuilder::add_one_way_frame(int frame_id, const std::shared_ptr<const K
 
 void GraphBuilder::forget_one_way_frame(int frame_id) { one_way_.erase(frame_id); }
 
-void GraphBuilder::advance_schedule(Change& change) {
+void GraphBuilder::advance_schedule(Change& change, const Values* estimate) {
   for (auto& [key, p] : pairs_) {
     if (p.geo_ab && p.geo_ab_id != 0 && p.geo_ba_id != 0) {
       change.remove.push_back(p.geo_ab_id);
@@ -197,12 +200,14 @@ void GraphBuilder::advance_schedule(Change& change) {
     if (p.level == 0 || !p.photometric) continue;
     if (++p.steps < std::max(1, mapping_.steps_per_level)) continue;
     if (p.pho_ab == 0 || p.pho_ba == 0) continue;  // not committed yet
+    if (factors_.photometric.mask_occlusions && estimate == nullptr)
+      throw std::invalid_argument("GraphBuilder::advance_schedule: masking occlusions needs the estimate");
     change.remove.push_back(p.pho_ab);
     change.remove.push_back(p.pho_ba);
     p.pho_ab = p.pho_ba = 0;
     --p.level;
     p.steps = 0;
-    add_photometric(p, change);
+    add_photometric(p, change, estimate);
   }
 }
 

@@ -84,8 +84,9 @@ class GraphBuilder {
   void forget_one_way_frame(int frame_id);
   /// One mapping step of the schedule: pairs due to move one level finer get their photometric
   /// factors replaced by the finer ones; with factors.geometric.resample, every geometric factor is
-  /// replaced by its next sample.
-  void advance_schedule(Change& change);
+  /// replaced by its next sample. With factors.photometric.mask_occlusions, the finer factors leave
+  /// out the pixels occluded at `estimate` (the solver's current one; needed then).
+  void advance_schedule(Change& change, const Values* estimate = nullptr);
   /// After solver.update() of `change`: records the ids of the factors it asked for.
   void commit(Change& change, const UpdateStats& stats);
 
@@ -94,6 +95,8 @@ class GraphBuilder {
   int pairs_in_schedule() const;
   std::vector<GraphEdge> edges() const;
   unsigned factor_set() const { return factor_set_; }
+  /// Whether advance_schedule() needs the estimate (factors.photometric.mask_occlusions).
+  bool masks_occlusions() const { return factors_.photometric.mask_occlusions; }
   /// The mean of the pose prior on the first keyframe (identity until one is added).
   const SE3d& gauge_pose() const { return gauge_pose_; }
 
@@ -111,7 +114,8 @@ class GraphBuilder {
     std::shared_ptr<const GeometricFactor> geo_ab, geo_ba;
     FactorId geo_ab_id = 0, geo_ba_id = 0;
   };
-  void add_photometric(Pair& p, Change& change);
+  /// The two photometric factors of p at p.level; masked for occlusions at `estimate` when given.
+  void add_photometric(Pair& p, Change& change, const Values* estimate = nullptr);
   int add_reprojection(Pair& p, Change& change);  ///< matches p's features; returns the matches used
   void add_reprojection(Pair& p, const std::vector<PixelPair>& matches, Change& change);
   void add_geometric(Pair& p, Change& change);

@@ -132,7 +132,12 @@ void Mapper::add_one_way_frame(const std::shared_ptr<const SlamFrame>& frame, co
 
 void Mapper::step(int iterations) {
   GraphBuilder::Change change;
-  builder_.advance_schedule(change);
+  if (builder_.masks_occlusions() && builder_.pairs_in_schedule() > 0) {
+    const Values estimate = solver_->estimate();
+    builder_.advance_schedule(change, &estimate);
+  } else {
+    builder_.advance_schedule(change);
+  }
   // Marginalise one-way frames past their lifetime first: their information stays as a prior on
   // the keyframe they looked at.
   for (auto it = one_way_.begin(); it != one_way_.end();) {

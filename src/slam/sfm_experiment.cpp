@@ -161,10 +161,19 @@ SfmRun run_sfm(const std::vector<SfmKeyframe>& kfs, unsigned factors, const SfmO
     std::vector<FactorId> previous;
     for (int level = coarsest; level >= 0; --level) {
       FactorList add = level == coarsest ? fixed : FactorList{};
-      for (auto [i, j] : pairs)
-        add.push_back(std::make_shared<PhotometricFactor>(Key::keyframe_pose(i), Key::keyframe_code(i),
-                                                          Key::keyframe_pose(j), kfs[i].keyframe, kfs[j].keyframe,
-                                                          level, fo.photometric));
+      // Occlusions are masked at the estimate each level starts from.
+      const Values now = level == coarsest || !fo.photometric.mask_occlusions ? values : solver.estimate();
+      for (auto [i, j] : pairs) {
+        auto f = std::make_shared<PhotometricFactor>(Key::keyframe_pose(i), Key::keyframe_code(i),
+                                                     Key::keyframe_pose(j), kfs[i].keyframe, kfs[j].keyframe, level,
+                                                     fo.photometric);
+        if (fo.photometric.mask_occlusions) {
+          auto masked = f->without_occluded(now, now.vector(Key::keyframe_code(j)));
+          run.occluded_pixels += masked->occluded_pixels();
+          f = std::move(masked);
+        }
+        add.push_back(std::move(f));
+      }
       const UpdateStats s = solver.update(add, level == coarsest ? values : Values{}, previous);
       run.iterations += s.iterations;
       // The photometric factors of this level are the last |pairs| ids added.

@@ -83,6 +83,7 @@ struct SfmRun {
   SfmMetrics before, after;
   int iterations = 0;     ///< solver iterations in all
   int matches = 0;        ///< verified keypoint matches over all pairs (reprojection factors)
+  long occluded_pixels = 0;  ///< photometric pixels left out as occluded (factors.photometric.mask_occlusions), all levels and pairs
   double seconds = 0;     ///< wall time of the optimisation (factors built and solved)
 };
 

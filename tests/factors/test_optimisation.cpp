@@ -2,7 +2,9 @@
 // would bias the photometric minimum: see docs/factors.md), the poses of two perturbed, photometric
 // and geometric factors in both directions between every pair plus code priors and a pose prior on
 // the first, solved in batch (relinearisation thresholds 0) by graph's IncrementalSolver coarse to
-// fine (levels 2, 1, 0): the poses come back to the truth.
+// fine (levels 2, 1, 0): the poses come back to the truth. And two views of the office scene,
+// which has occlusions, where masking the occluded pixels brings the photometric minimum closer
+// to the truth.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -86,6 +88,67 @@ TEST(Optimisation, PhotometricAndGeometricFactorsRecoverThePoses) {
     EXPECT_LT(e.head<3>().norm(), 5e-3);
     EXPECT_LT(e.tail<3>().norm(), 4.4e-3);
   }
+}
+
+/// Two office views 9 cm apart (desk and chairs occlude the wall behind them), the second's pose
+/// perturbed, photometric factors both ways at levels 2 → 0, codes held at the true depth by a
+/// tight prior: the pose error at the end, with or without the occlusion mask refreshed at the
+/// estimate before each level.
+Eigen::Matrix<double, 6, 1> office_pair_error(const test::RenderedViews& views, bool mask, int* occluded) {
+  Eigen::Matrix<double, 6, 1> xi;
+  xi << 0.015, -0.01, 0.01, 0.006, -0.008, 0.005;  // ~2 cm, ~0.7°
+  Values initial;
+  for (int k = 0; k < 2; ++k) {
+    initial.insert(Key::keyframe_pose(k), k == 1 ? views.T_wc[k].retract(xi) : views.T_wc[k]);
+    initial.insert(Key::keyframe_code(k), Eigen::VectorXd(Eigen::VectorXd::Zero(kCode)));
+  }
+  GraphOptions go;
+  go.relinearize_threshold_pose = 0;
+  go.relinearize_threshold_vector = 0;
+  go.max_iterations_per_update = 15;
+  IncrementalSolver solver(go);
+  CodePriorOptions code_prior;
+  code_prior.sigma = 1e-3;  // P0 is the true proximity: the depth stays true, only the pose is free
+  std::vector<std::shared_ptr<const Factor>> fixed{make_pose_prior(Key::keyframe_pose(0), views.T_wc[0])};
+  for (int k = 0; k < 2; ++k) fixed.push_back(make_code_prior(Key::keyframe_code(k), kCode, code_prior));
+  solver.update(fixed, initial);
+  PhotometricOptions pho;
+  pho.sigma = 0.05;
+  pho.pixel_share = 1;
+  *occluded = 0;
+  std::vector<FactorId> previous;
+  for (int level = 2; level >= 0; --level) {
+    const Values now = solver.estimate();
+    std::vector<std::shared_ptr<const Factor>> factors;
+    for (int i = 0; i < 2; ++i) {
+      const int j = 1 - i;
+      auto f = std::make_shared<PhotometricFactor>(Key::keyframe_pose(i), Key::keyframe_code(i), Key::keyframe_pose(j),
+                                                   views.keyframes[i], views.keyframes[j], level, pho);
+      if (mask) {
+        f = f->without_occluded(now, now.vector(Key::keyframe_code(j)));
+        *occluded += f->occluded_pixels();
+      }
+      factors.push_back(f);
+    }
+    const UpdateStats stats = solver.update(factors, {}, previous);
+    EXPECT_FALSE(stats.failed);
+    previous = stats.new_factor_ids;
+  }
+  return views.T_wc[1].local(solver.pose(Key::keyframe_pose(1)));
+}
+
+TEST(Optimisation, MaskingOccludedPixelsMovesThePhotometricMinimumTowardsTheTruth) {
+  const test::RenderedViews views = test::render_views(128, 96, 3, kCode, 2.0,
+                                                       {Eigen::Vector3d::Zero(), Eigen::Vector3d(0.08, 0.03, 0.04)});
+  int occluded_off = 0, occluded_on = 0;
+  const Eigen::Matrix<double, 6, 1> off = office_pair_error(views, false, &occluded_off);
+  const Eigen::Matrix<double, 6, 1> on = office_pair_error(views, true, &occluded_on);
+  std::printf("unmasked: %.2f mm, %.3f deg; masked (%d pixels over 3 levels): %.2f mm, %.3f deg\n",
+              1e3 * off.head<3>().norm(), off.tail<3>().norm() * 180 / M_PI, occluded_on, 1e3 * on.head<3>().norm(),
+              on.tail<3>().norm() * 180 / M_PI);
+  EXPECT_EQ(occluded_off, 0);
+  EXPECT_GT(occluded_on, 100);
+  EXPECT_LT(on.head<3>().norm(), 0.5 * off.head<3>().norm());
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/proximity.h"
 #include "factor_test_util.h"
 #include "factors/photometric_factor.h"
 
@@ -156,6 +157,91 @@ TEST(PhotometricFactor, PixelsWarpedOutsideJAreSkipped) {
   const LinearFactor lf = f.linearize(s.values);
   EXPECT_EQ(lf.error, 0);
   EXPECT_EQ(lf.H.norm(), 0);
+}
+
+/// A keyframe of the random setup's image whose level-0 depth is `far` [m] everywhere except the
+/// box [x0, x1) × [y0, y1), which is at `near` (J zero: the code does not move the depth).
+std::shared_ptr<Keyframe> box_keyframe(const Keyframe& like, double far, double near, int x0, int x1, int y0, int y1) {
+  const KeyframeLevel& l = like.level(0);
+  ProximityLevel pl;
+  pl.p0 = ImageF(l.width(), l.height());
+  pl.J.assign(std::size_t(l.width()) * l.height() * kCode, 0.f);
+  for (int y = 0; y < l.height(); ++y)
+    for (int x = 0; x < l.width(); ++x) {
+      const bool in_box = x >= x0 && x < x1 && y >= y0 && y < y1;
+      pl.p0(x, y) = float(depth_to_proximity(in_box ? near : far, kAvgDepth));
+    }
+  return std::make_shared<Keyframe>(make_keyframe(l.image, l.camera, {pl}, kAvgDepth, kCode));
+}
+
+TEST(PhotometricFactor, PixelsBehindJsSurfaceAreLeftOutAsOccluded) {
+  PhotometricSetup s = make_setup(21);
+  // i sees a wall at 3 m; j, at the same pose, has a box at 1 m in front of part of it: those
+  // pixels of i are hidden in j.
+  const auto i = box_keyframe(*s.i, 3.0, 3.0, 0, 0, 0, 0);
+  const auto j = box_keyframe(*s.j, 3.0, 1.0, 10, 30, 8, 20);  // another image: residuals are not 0
+  s.values.pose(s.keys[2]) = s.values.pose(s.keys[0]);
+  s.values.vector(s.keys[1]).setZero();
+  const PhotometricFactor f(s.keys[0], s.keys[1], s.keys[2], i, j, 0, exact_options(0.1));
+  EXPECT_EQ(f.occluded_pixels(), 0);
+  const auto masked = f.without_occluded(s.values, Eigen::VectorXd::Zero(kCode));
+  const Eigen::VectorXd r = masked->whitened_residuals(s.values);
+  const Eigen::VectorXd r_all = f.whitened_residuals(s.values);
+  int left_out = 0;
+  for (int y = 0; y < 36; ++y)
+    for (int x = 0; x < 48; ++x) {
+      const int k = y * 48 + x;
+      if (r[k] == 0 && r_all[k] != 0) ++left_out;
+      // Inside the box: hidden. Farther than the stencil (and a rounding of x̂ = x) from it: kept.
+      if (x >= 10 && x < 30 && y >= 8 && y < 20) {
+        EXPECT_EQ(r[k], 0) << x << "," << y;
+      }
+      if (x < 8 || x > 30 || y < 6 || y > 20) {
+        EXPECT_EQ(r[k], r_all[k]) << x << "," << y;
+      }
+    }
+  EXPECT_GE(left_out, 20 * 12);
+  EXPECT_EQ(masked->occluded_pixels(), left_out);
+  EXPECT_EQ(masked->valid_pixels(s.values), f.valid_pixels(s.values) - left_out);
+  // The other way round nothing is hidden: the box is in front of the wall.
+  const PhotometricFactor back(s.keys[0], s.keys[1], s.keys[2], j, i, 0, exact_options(0.1));
+  EXPECT_EQ(back.without_occluded(s.values, Eigen::VectorXd::Zero(kCode))->occluded_pixels(), 0);
+  // A wall only a little deeper than j's surface is inside the tolerance and stays.
+  const auto close = box_keyframe(*s.j, 3.0, 2.8, 10, 30, 8, 20);
+  const PhotometricFactor near(s.keys[0], s.keys[1], s.keys[2], i, close, 0, exact_options(0.1));
+  EXPECT_EQ(near.without_occluded(s.values, Eigen::VectorXd::Zero(kCode))->occluded_pixels(), 0);
+}
+
+TEST(PhotometricFactor, AnOcclusionMaskKeepsTheGradientExact) {
+  const PhotometricSetup s = make_setup(22);
+  PhotometricOptions o = exact_options(0.05);
+  o.occlusion_tolerance = 0.01;  // the random depths differ by tens of percent: some pixels go
+  const PhotometricFactor f(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, o);
+  std::mt19937 rng(5);
+  const Eigen::VectorXd code_j = test::random_code(rng, kCode, 1.0);
+  const auto masked = f.without_occluded(s.values, code_j);
+  EXPECT_GT(masked->occluded_pixels(), 50);
+  EXPECT_GT(masked->valid_pixels(s.values), 200);
+  const auto check = numerical::check_gradient(*masked, s.values, 1e-7);
+  EXPECT_TRUE(check.ok(1e-3)) << check.report;
+  // Masking again at the same values leaves out nothing more.
+  EXPECT_EQ(masked->without_occluded(s.values, code_j)->valid_pixels(s.values), masked->valid_pixels(s.values));
+  // With a pixel share the mask applies to the shared pixels only.
+  o.pixel_share = 0.3;
+  const PhotometricFactor part(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, o);
+  EXPECT_LE(part.without_occluded(s.values, code_j)->valid_pixels(s.values), part.valid_pixels(s.values));
+}
+
+TEST(PhotometricFactor, OcclusionMaskNeedsJsDepthAndItsCode) {
+  const PhotometricSetup s = make_setup(23);
+  const auto frame =
+      std::make_shared<Keyframe>(make_keyframe(s.j->level(0).image, s.j->level(0).camera, {}, 2.0, kCode, 2));
+  const PhotometricFactor to_frame(s.keys[0], s.keys[1], s.keys[2], s.i, frame, 0, exact_options(0.1));
+  const auto same = to_frame.without_occluded(s.values, Eigen::VectorXd());
+  EXPECT_EQ(same->occluded_pixels(), 0);
+  EXPECT_DOUBLE_EQ(same->error(s.values), to_frame.error(s.values));
+  const PhotometricFactor f(s.keys[0], s.keys[1], s.keys[2], s.i, s.j, 0, exact_options(0.1));
+  EXPECT_THROW(f.without_occluded(s.values, Eigen::VectorXd::Zero(kCode + 1)), std::invalid_argument);
 }
 
 TEST(PhotometricFactor, RejectsMissingLevelOrDepth) {

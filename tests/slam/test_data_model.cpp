@@ -200,6 +200,47 @@ TEST(GraphBuilder, KeysFactorsAndTheCoarseToFineSchedule) {
   EXPECT_EQ(edges.size(), 2u);  // photometric and reprojection between 0 and 1
 }
 
+TEST(GraphBuilder, MaskingOcclusionsMasksTheFinerFactorsAtTheEstimate) {
+  const Fixture f = open_fixture();
+  auto a = keyframe_of(f, 0, 0), b = keyframe_of(f, 1, 6);
+  MappingOptions mo;
+  mo.coarsest_level = 1;
+  FactorOptions fo;
+  fo.photometric.mask_occlusions = true;
+  fo.photometric.occlusion_tolerance = 0.01;  // tight, so that the predicted depths leave some pixels out
+  GraphBuilder builder(mo, fo, FeatureOptions(), parse_factor_set("pho"), 3);
+  EXPECT_TRUE(builder.masks_occlusions());
+  GraphOptions go;
+  go.max_iterations_per_update = 1;
+  IncrementalSolver solver(go);
+  GraphBuilder::Change c;
+  builder.add_keyframe(*a, a->snapshot()->T_wk, c);
+  builder.add_keyframe(*b, b->snapshot()->T_wk, c);
+  builder.connect(a, b, false, c);
+  builder.commit(c, solver.update(c.factors, c.values, c.remove));
+  // Moving a level finer needs the estimate, and masks both directions at it.
+  GraphBuilder::Change without;
+  EXPECT_THROW(builder.advance_schedule(without), std::invalid_argument);
+  GraphBuilder::Change next;
+  const Values estimate = solver.estimate();
+  builder.advance_schedule(next, &estimate);
+  ASSERT_EQ(next.factors.size(), 2u);
+  for (const auto& factor : next.factors) {
+    const auto* pho = dynamic_cast<const PhotometricFactor*>(factor.get());
+    ASSERT_NE(pho, nullptr);
+    EXPECT_EQ(pho->level(), 0);
+    EXPECT_GT(pho->occluded_pixels(), 0);
+    // The same mask as the factor's own step at that estimate.
+    const auto unmasked = std::make_shared<PhotometricFactor>(pho->keys()[0], pho->keys()[1], pho->keys()[2],
+                                                              pho == next.factors[0].get() ? a->network() : b->network(),
+                                                              pho == next.factors[0].get() ? b->network() : a->network(),
+                                                              0, fo.photometric);
+    const Key code_j = pho == next.factors[0].get() ? b->code_key() : a->code_key();
+    EXPECT_EQ(unmasked->without_occluded(estimate, estimate.vector(code_j))->valid_pixels(estimate),
+              pho->valid_pixels(estimate));
+  }
+}
+
 TEST(GraphBuilder, ResamplingReplacesGeometricFactorsEachStep) {
   const Fixture f = open_fixture();
   auto a = keyframe_of(f, 0, 0), b = keyframe_of(f, 1, 6);
