@@ -35,12 +35,6 @@ struct GraphOptions {
   /// thread; with a single factor to do, it may use its own threads. Results do not depend on
   /// this count: every factor's model and error is summed in factor order.
   int threads = 2;
-  /// Levenberg–Marquardt: a candidate step's factors whose every key moves past its threshold are
-  /// linearised at the candidate instead of only evaluated there. An accepted step (most are) then
-  /// needs no relinearisation of them: the model is the one relinearize() would compute, at the
-  /// same θ. The gain ratio uses that model's error, as it already does at θ. false: evaluate
-  /// with error() and linearise after acceptance (the solver as before, for comparison).
-  bool linearize_ahead = true;
 
   /// Levenberg–Marquardt: initial damping λ of each update (H + λ·diag(H)).
   double lm_initial_lambda = 1e-5;
@@ -65,8 +59,6 @@ struct GraphOptions {
     v.field("relinearize_threshold_vector", relinearize_threshold_vector,
             "relinearise a vector (code, point) once it moved this far (norm); 0 = always", Range::at_least(0));
     v.field("threads", threads, "worker threads linearising and evaluating factors, >= 1", Range::threads());
-    v.field("linearize_ahead", linearize_ahead,
-            "linearise a candidate step's moved factors at once and reuse the models when the step is accepted");
     v.field("lm_initial_lambda", lm_initial_lambda, "initial Levenberg-Marquardt damping of each update", Range::at_least(0));
     v.field("lm_min_lambda", lm_min_lambda, "smallest damping", Range::at_least(0));
     v.field("lm_max_lambda", lm_max_lambda, "largest damping; the iteration gives up beyond it", Range::above(0));

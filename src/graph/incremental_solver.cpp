@@ -181,11 +181,8 @@ void IncrementalSolver::accumulate(Slot& slot, double sign) {
 
 void IncrementalSolver::linearize_slots(const std::vector<Slot*>& slots) {
   std::vector<LinearFactor> models(slots.size());
-  // A slot with a model from the accepted candidate (exact_correction) is at this θ already.
-  parallel_over(int(slots.size()), options_.threads, [&](int k) {
-    models[k] = slots[k]->ahead ? std::move(*slots[k]->ahead) : slots[k]->factor->linearize(theta_);
-    slots[k]->ahead.reset();
-  });
+  parallel_over(int(slots.size()), options_.threads,
+                [&](int k) { models[k] = slots[k]->factor->linearize(theta_); });
   // Into the assembled system in factor order, so the sums do not depend on the thread count.
   for (std::size_t k = 0; k < slots.size(); ++k) {
     Slot& slot = *slots[k];
@@ -216,7 +213,6 @@ std::pair<int, int> IncrementalSolver::relinearize(bool all) {
   for (auto& [id, slot] : factors_)
     if (!slot.linearized || slot.stale) todo.push_back(&slot);
   linearize_slots(todo);
-  drop_ahead();  // any model not taken is at a θ that is not the current one
   return {int(todo.size()), moved};
 }
 
@@ -262,22 +258,15 @@ std::vector<char> IncrementalSolver::moved_blocks(const Eigen::VectorXd& delta) 
   return moved;
 }
 
-void IncrementalSolver::drop_ahead() {
-  for (auto& [id, slot] : factors_) slot.ahead.reset();
-}
-
-double IncrementalSolver::exact_correction(const Eigen::VectorXd& delta, const std::vector<char>& moved) {
-  drop_ahead();
+double IncrementalSolver::exact_correction(const Eigen::VectorXd& delta, const std::vector<char>& moved) const {
   if (std::none_of(moved.begin(), moved.end(), [](char m) { return m != 0; })) return 0;
   Values candidate;  // the keys of exactly evaluated factors, at θ ⊕ Δ
-  std::vector<Slot*> exact;
-  std::vector<char> ahead;  // every key of the slot moves: after acceptance θ is this candidate for it
+  std::vector<const Slot*> exact;
   std::vector<Eigen::VectorXd> deltas;
-  for (auto& [id, slot] : factors_) {
-    bool is_exact = false, all_moved = true;
-    for (int b : slot.blocks) is_exact = is_exact || moved[b], all_moved = all_moved && moved[b];
+  for (const auto& [id, slot] : factors_) {
+    bool is_exact = false;
+    for (int b : slot.blocks) is_exact = is_exact || moved[b];
     if (!is_exact) continue;
-    ahead.push_back(options_.linearize_ahead && all_moved);
     Eigen::VectorXd d(slot.linear.dim());
     for (std::size_t k = 0; k < slot.blocks.size(); ++k) {
       const Key key = slot.factor->keys()[k];
@@ -290,14 +279,7 @@ double IncrementalSolver::exact_correction(const Eigen::VectorXd& delta, const s
   }
   std::vector<double> corrections(exact.size());
   parallel_over(int(exact.size()), options_.threads, [&](int k) {
-    double error;
-    if (ahead[k]) {
-      exact[k]->ahead = exact[k]->factor->linearize(candidate);
-      error = exact[k]->ahead->error;
-    } else {
-      error = exact[k]->factor->error(candidate);
-    }
-    corrections[k] = error - exact[k]->linear.model_error(deltas[k]);
+    corrections[k] = exact[k]->factor->error(candidate) - exact[k]->linear.model_error(deltas[k]);
   });
   double total = 0;
   for (double c : corrections) total += c;  // in factor order: independent of the thread count
@@ -395,7 +377,6 @@ UpdateStats IncrementalSolver::iterate(int max_iterations, UpdateStats stats) {
     // At the optimum both decreases are round-off: nothing left to gain.
     const double noise = 1e-14 * std::max(1.0, std::abs(F0));
     if (!gauss_newton_ && predicted <= noise && std::abs(actual) <= 10 * noise) {
-      drop_ahead();  // the step is not taken
       stats.converged = true;
       break;
     }
@@ -414,7 +395,6 @@ UpdateStats IncrementalSolver::iterate(int max_iterations, UpdateStats stats) {
         break;
       }
     } else {
-      drop_ahead();  // the models at the rejected candidate are of no use
       ++stats.rejected_steps;
       if (lambda_ * nu > options_.lm_max_lambda) {
         stats.converged = true;  // no decrease is possible any more: a (local) minimum
@@ -423,8 +403,6 @@ UpdateStats IncrementalSolver::iterate(int max_iterations, UpdateStats stats) {
       lambda_ *= nu, nu *= 2;
     }
   }
-  // Models of an accepted last step stay: Δ is that step until the next relinearisation (which
-  // marginalize() also runs first), and new variables or factors do not change theirs.
   return stats;
 }
 

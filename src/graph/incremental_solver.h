@@ -48,7 +48,6 @@
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include "graph/block_hessian.h"
@@ -161,9 +160,6 @@ class IncrementalSolver {
     bool linearized = false;
     bool stale = false;
     bool assembled = false;  ///< `linear` is part of the assembled H and g
-    /// The model at the candidate θ ⊕ Δ being tried (GraphOptions::linearize_ahead), taken by the
-    /// next relinearisation when that step is accepted, dropped otherwise.
-    std::optional<LinearFactor> ahead;
     std::vector<Variable*> vars;  ///< the keys' variables (std::map nodes do not move)
     std::vector<int> blocks;
     std::vector<BlockHessian::Scatter> plan;
@@ -192,8 +188,7 @@ class IncrementalSolver {
   /// Blocks whose Δ in `delta` is past their variable's threshold.
   std::vector<char> moved_blocks(const Eigen::VectorXd& delta) const;
   /// Σ over factors touching a moved block of (exact error − cached model) at the stacked Δ.
-  double exact_correction(const Eigen::VectorXd& delta, const std::vector<char>& moved);
-  void drop_ahead();  ///< forgets every slot's model at a candidate
+  double exact_correction(const Eigen::VectorXd& delta, const std::vector<char>& moved) const;
   void prepare();
   UpdateStats iterate(int max_iterations, UpdateStats stats);
 

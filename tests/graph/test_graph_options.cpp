@@ -33,7 +33,7 @@ TEST(GraphOptions, VisitsEveryFieldOnce) {
   GraphOptions o;
   NameCollector c;
   o.visit(c);
-  EXPECT_EQ(c.count, 15);
+  EXPECT_EQ(c.count, 14);
   EXPECT_EQ(c.names.size(), std::size_t(c.count));
   EXPECT_TRUE(c.names.count("relinearize_threshold_pose"));
 }

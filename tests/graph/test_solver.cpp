@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
-#include <atomic>
-#include <cstdio>
 #include <random>
 
 #include "core/error.h"
@@ -217,60 +215,6 @@ TEST(IncrementalSolver, ThreadCountDoesNotChangeTheResult) {
     EXPECT_EQ(one->pose(key).matrix(), four->pose(key).matrix()) << "pose " << k;  // bit for bit
   }
   EXPECT_EQ(one->error(), four->error());
-}
-
-/// Counts the linearisations and evaluations of the factor it wraps.
-class CountingFactor : public Factor {
- public:
-  CountingFactor(std::shared_ptr<const Factor> inner, std::atomic<int>* linearized, std::atomic<int>* evaluated)
-      : Factor(inner->keys()), inner_(std::move(inner)), linearized_(linearized), evaluated_(evaluated) {}
-  LinearFactor linearize(const Values& values) const override {
-    ++*linearized_;
-    return inner_->linearize(values);
-  }
-  double error(const Values& values) const override {
-    ++*evaluated_;
-    return inner_->error(values);
-  }
-
- private:
-  std::shared_ptr<const Factor> inner_;
-  std::atomic<int>* linearized_;
-  std::atomic<int>* evaluated_;
-};
-
-TEST(IncrementalSolver, LinearisingAheadTakesTheSameStepsWithoutEvaluatingTwice) {
-  // A candidate's factors linearised at once (graph.linearize_ahead) give the same accepted and
-  // rejected steps as evaluating them and linearising after acceptance, with one pass over each
-  // moved factor per accepted step instead of two. Batch thresholds (every moved factor is
-  // linearised ahead) and the system's fluid ones (factors with a key under its threshold are
-  // only evaluated).
-  const test::BundleAdjustment ba = test::make_bundle_adjustment(8, 60, 11);
-  for (bool batch : {true, false}) {
-    std::vector<std::unique_ptr<IncrementalSolver>> solvers;
-    int linearized[2], evaluated[2];
-    std::vector<UpdateStats> stats;
-    for (bool ahead : {false, true}) {
-      GraphOptions o = batch ? test::batch_options() : GraphOptions();
-      o.max_iterations_per_update = batch ? 30 : 3;
-      o.linearize_ahead = ahead;
-      std::atomic<int> lin{0}, err{0};
-      test::Factors counted;
-      for (const auto& f : ba.factors) counted.push_back(std::make_shared<CountingFactor>(f, &lin, &err));
-      solvers.push_back(std::make_unique<IncrementalSolver>(o));
-      stats.push_back(solvers.back()->update(counted, ba.initial));
-      for (int k = 0; k < 4; ++k) solvers.back()->optimize(3);  // later calls reuse the last step's models
-      linearized[ahead] = lin, evaluated[ahead] = err;
-    }
-    EXPECT_EQ(stats[0].iterations, stats[1].iterations) << "batch " << batch;
-    EXPECT_EQ(stats[0].rejected_steps, stats[1].rejected_steps) << "batch " << batch;
-    EXPECT_LT(test::max_pose_difference(solvers[0]->estimate(), solvers[1]->estimate()), 1e-9) << "batch " << batch;
-    EXPECT_NEAR(solvers[0]->error(), solvers[1]->error(), 1e-9 * solvers[0]->error());
-    std::printf("batch %d: linearised %d / %d, evaluated %d / %d (as before / ahead)\n", int(batch), linearized[0],
-                linearized[1], evaluated[0], evaluated[1]);
-    EXPECT_LT(linearized[1] + evaluated[1], linearized[0] + evaluated[0]) << "batch " << batch;
-    if (batch) EXPECT_LT(evaluated[1], evaluated[0] / 4);
-  }
 }
 
 /// A between factor whose linearisation throws once θ of its second key has moved from the origin.
