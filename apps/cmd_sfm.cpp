@@ -87,22 +87,29 @@ void sfm_command(Context& ctx, const SfmArgs& a, std::FILE* out) {
   std::fprintf(out, "%s: keyframes %s; poses perturbed by sigma %.3f m, %.3f rad (seed %d)\n", a.dataset.c_str(),
               frames.c_str(), ctx.config.sfm.perturb_translation, ctx.config.sfm.perturb_rotation, ctx.config.sfm.seed);
   std::fprintf(out, "| init | factors | absrel before | absrel after | pc110 before | pc110 after | trans. err before [cm] | "
-              "after [cm] | rot. err before [deg] | after [deg] | matches | occluded px | time [s] |\n");
-  std::fprintf(out, "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "after [cm] | rot. err before [deg] | after [deg] | scale after | trans. err after, scaled [cm] | matches | occluded px | "
+              "time [s] |\n");
+  std::fprintf(out, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   nlohmann::json runs = nlohmann::json::array();
   for (int init = 0; init < 2; ++init) {
     const auto& k = init == 0 ? kfs.predicted : kfs.best;
     const char* name = init == 0 ? "prediction" : "best code";
     for (unsigned set : sets) {
       const SfmRun r = run_sfm(k, set, ctx.config.sfm, ctx.config.factors, ctx.config.features, ctx.config.graph);
-      std::fprintf(out, "| %s | %s | %.4f | %.4f | %.3f | %.3f | %.2f | %.2f | %.2f | %.2f | %d | %ld | %.1f |\n", name,
+      std::fprintf(out, "| %s | %s | %.4f | %.4f | %.3f | %.3f | %.2f | %.2f | %.2f | %.2f | %.3f | %.2f | %d | %ld | %.1f |\n", name,
                   sfm_factor_set_name(set).c_str(), r.before.absrel, r.after.absrel, r.before.pc110, r.after.pc110,
                   100 * r.before.translation_error, 100 * r.after.translation_error, r.before.rotation_error,
-                  r.after.rotation_error, r.matches, r.occluded_pixels, r.seconds);
+                  r.after.rotation_error, r.after.scale, 100 * r.after.translation_error_scaled, r.matches, r.occluded_pixels,
+                  r.seconds);
       std::fflush(out);
       auto metrics = [](const SfmMetrics& m) {
-        return nlohmann::json{{"absrel", m.absrel}, {"pc110", m.pc110}, {"translation_error_m", m.translation_error},
-                              {"rotation_error_deg", m.rotation_error}};
+        return nlohmann::json{{"absrel", m.absrel},
+                              {"pc110", m.pc110},
+                              {"translation_error_m", m.translation_error},
+                              {"rotation_error_deg", m.rotation_error},
+                              {"scale", m.scale},
+                              {"translation_error_scaled_m", m.translation_error_scaled},
+                              {"absrel_scaled", m.absrel_scaled}};
       };
       runs.push_back({{"init", name}, {"factors", sfm_factor_set_name(set)}, {"before", metrics(r.before)},
                       {"after", metrics(r.after)}, {"iterations", r.iterations}, {"matches", r.matches},

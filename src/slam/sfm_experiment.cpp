@@ -60,18 +60,38 @@ SfmMetrics sfm_metrics(const std::vector<SfmKeyframe>& kfs, const std::vector<SE
   const DepthMetricsSummary s = summarize(per_image);
   m.absrel = s.mean.absrel;
   m.pc110 = s.mean.pc110;
-  double t2 = 0, r2 = 0;
+  double t2 = 0, r2 = 0, te = 0, ee = 0;
   const SE3d& T0 = T_wc[0];
   const SE3d& T0_true = kfs[0].T_wc_true;
+  std::vector<SE3d> rel, rel_true;
   for (std::size_t k = 1; k < kfs.size(); ++k) {
-    const SE3d err = (T0_true.inverse() * kfs[k].T_wc_true).inverse() * (T0.inverse() * T_wc[k]);
+    rel_true.push_back(T0_true.inverse() * kfs[k].T_wc_true);
+    rel.push_back(T0.inverse() * T_wc[k]);
+    const SE3d err = rel_true.back().inverse() * rel.back();
     t2 += err.translation().squaredNorm();
     const double angle = rotation_deg(err);
     r2 += angle * angle;
+    te += rel_true.back().translation().dot(rel.back().translation());
+    ee += rel.back().translation().squaredNorm();
   }
   const double n = std::max<std::size_t>(1, kfs.size() - 1);
   m.translation_error = std::sqrt(t2 / n);
   m.rotation_error = std::sqrt(r2 / n);
+  m.scale = ee > 0 && te > 0 ? te / ee : 1.0;
+  double s2 = 0;
+  for (std::size_t k = 0; k < rel.size(); ++k) {
+    SE3d scaled = rel[k];
+    scaled.translation() *= m.scale;
+    s2 += (rel_true[k].inverse() * scaled).translation().squaredNorm();
+  }
+  m.translation_error_scaled = std::sqrt(s2 / n);
+  std::vector<DepthMetrics> scaled_images;
+  for (std::size_t k = 0; k < kfs.size(); ++k) {
+    ImageF d = kfs[k].keyframe->depth_image(0, codes[k]);
+    for (std::size_t p = 0; p < d.size(); ++p) d.data()[p] *= float(m.scale);
+    scaled_images.push_back(compute_depth_metrics(kfs[k].depth_true, d, eval));
+  }
+  m.absrel_scaled = summarize(scaled_images).mean.absrel;
   return m;
 }
 

@@ -76,6 +76,11 @@ struct SfmMetrics {
   double pc110 = 0;              ///< mean share of pixels within 10 % of the true depth
   double translation_error = 0;  ///< [m] RMS over keyframes 1.. of the error of T_0k's translation
   double rotation_error = 0;     ///< [deg] RMS of the rotation angle of T_0k's error
+  /// The scale s that brings the estimated translations of T_0k closest to the true ones
+  /// (least squares; 1 without motion): monocular scale is free, and only the code prior holds it.
+  double scale = 1;
+  double translation_error_scaled = 0;  ///< [m] the translation error after scaling them by s
+  double absrel_scaled = 0;             ///< the depth's absrel after scaling it by s
 };
 
 struct SfmRun {

@@ -51,6 +51,29 @@ TEST(SfmExperiment, MetricsAreZeroAtTheTruth) {
   EXPECT_GT(m.pc110, 0.999);
 }
 
+TEST(SfmExperiment, AScaledEstimateHasItsScaleFoundAndOnlyThat) {
+  // The true depth with every translation relative to keyframe 0 made 1.25 times too long: the
+  // scale found is 0.8, the scaled translation error vanishes, and the depth scaled by 0.8 is
+  // 20 % short everywhere.
+  const auto kfs = rendered_keyframes();
+  std::vector<SE3d> T;
+  std::vector<Eigen::VectorXd> zero;
+  const SE3d T0 = kfs[0].T_wc_true;
+  for (const auto& k : kfs) {
+    SE3d rel = T0.inverse() * k.T_wc_true;
+    rel.translation() *= 1.25;  // the estimate is 1.25 times too large
+    T.push_back(T0 * rel);
+    zero.push_back(Eigen::VectorXd::Zero(kCode));
+  }
+  const SfmMetrics m = sfm_metrics(kfs, T, zero);
+  EXPECT_NEAR(m.scale, 0.8, 1e-9);
+  EXPECT_GT(m.translation_error, 1e-3);
+  EXPECT_NEAR(m.translation_error_scaled, 0, 1e-9);
+  EXPECT_NEAR(m.rotation_error, 0, 1e-9);
+  EXPECT_LT(m.absrel, 1e-5);
+  EXPECT_NEAR(m.absrel_scaled, 0.2, 1e-3);
+}
+
 // The four sets of the paper's table (the geometric factor alone leaves the rotation weakly
 // constrained and is not one of them).
 TEST(SfmExperiment, EveryFactorSetImprovesPosesAndDepth) {
