@@ -32,9 +32,10 @@ TEST(FactorOptions, EveryFieldIsVisitedOnce) {
   o.visit(v);
   for (const char* name : {"photometric.huber_delta", "photometric.threads", "photometric.uncertainty_power", "photometric.pixel_share",
                            "geometric.samples", "geometric.resample", "geometric.seed", "reprojection.cauchy_scale",
-                           "code_prior.sigma", "pose_prior.sigma_rotation"})
+                           "code_prior.sigma", "pose_prior.sigma_rotation", "photometric.mask_occlusions",
+                           "photometric.occlusion_tolerance"})
     EXPECT_EQ(v.names.count(name), 1u) << name;
-  EXPECT_EQ(v.names.size(), 21u);
+  EXPECT_EQ(v.names.size(), 23u);
 }
 
 TEST(FactorOptions, DefaultsAreTheDocumentedOnes) {
@@ -43,6 +44,8 @@ TEST(FactorOptions, DefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(o.photometric.uncertainty_power, 0);
   EXPECT_DOUBLE_EQ(o.photometric.huber_delta, 0.1);
   EXPECT_DOUBLE_EQ(o.photometric.pixel_share, 0.35);
+  EXPECT_FALSE(o.photometric.mask_occlusions);
+  EXPECT_DOUBLE_EQ(o.photometric.occlusion_tolerance, 0.1);
   EXPECT_EQ(o.geometric.samples, 1000);
   EXPECT_FALSE(o.geometric.resample);
   EXPECT_DOUBLE_EQ(o.code_prior.sigma, 2.0);
