@@ -77,7 +77,12 @@ struct MappingOptions {
   /// towards the zero code's (docs/sfm.md).
   bool prior_on_prediction = true;
   int one_way_every = 3;        ///< every n-th tracked frame that is not a keyframe becomes a one-way frame (0: none)
-  int one_way_level = 1;        ///< pyramid level of a one-way frame's photometric factor
+  /// Pyramid level of a one-way frame's photometric factor. 2 rather than 1 since the weaker code
+  /// prior (2026-12-18): at level 1 the one-way frames collapsed the map of a close-up office loop
+  /// (seed 4242: 77.7 mm, depth absrel 20), at 2 it maps (6.8 mm), and the generated loops are
+  /// better (office 7.01 → 5.26 mm, living room 4.66 → 4.41, corridor 11.35 → 11.25); the real
+  /// clip is worse, 11.4 → 15.5 mm (docs/slam.md, "One-way frames at level 2").
+  int one_way_level = 2;
   int one_way_lifetime = 4;     ///< mapping steps after which a one-way frame is marginalised
   int active_window = 10;       ///< local loop closure looks at the last N keyframes
   double loop_max_translation_ratio = 0.25;  ///< local loop candidate: translation / median depth below this
