@@ -163,21 +163,34 @@ Eigen::VectorXd PhotometricFactor::whitened_residuals(const Values& values) cons
   return out;
 }
 
+PhotometricFactor::PhotometricFactor(const PhotometricFactor& base, std::vector<int> pixels, int occluded)
+    : Factor(base.keys()),
+      i_(base.i_),
+      j_(base.j_),
+      level_(base.level_),
+      options_(base.options_),
+      weights_(base.weights_),
+      every_pixel_(false),
+      pixels_(std::move(pixels)),
+      occluded_(occluded) {}
+
 std::shared_ptr<PhotometricFactor> PhotometricFactor::without_occluded(const Values& values,
                                                                      const Eigen::VectorXd& code_j) const {
-  // A new factor (Factor is not copyable) on the unmasked pixels: a mask replaces the previous one.
-  auto out = std::make_shared<PhotometricFactor>(keys()[0], keys()[1], keys()[2], i_, j_, level_, options_);
-  if (!j_->has_depth()) return out;
+  const int count = used_pixels();
+  std::vector<int> kept;
+  kept.reserve(static_cast<std::size_t>(count));
+  if (!j_->has_depth()) {
+    for (int k = 0; k < count; ++k) kept.push_back(pixel(k));
+    return std::shared_ptr<PhotometricFactor>(new PhotometricFactor(*this, std::move(kept), occluded_));
+  }
   if (code_j.size() != j_->code_size())
     throw std::invalid_argument("PhotometricFactor::without_occluded: code_j size differs from keyframe j's");
   const PhotometricSetup<double> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
   const ImageF pj = j_->proximity_image(level_, code_j);
   const double margin = 1.0 + options_.occlusion_tolerance, a = j_->avg_depth();
-  const int count = out->used_pixels(), wj = pj.width();
-  std::vector<int> kept;
-  kept.reserve(static_cast<std::size_t>(count));
+  const int wj = pj.width();
   for (int k = 0; k < count; ++k) {
-    const int idx = out->pixel(k);
+    const int idx = pixel(k);
     DepthWarp<double>::Point pt;
     double r;
     if (s.residual(idx, &pt, &r, nullptr, nullptr)) {
@@ -192,10 +205,8 @@ std::shared_ptr<PhotometricFactor> PhotometricFactor::without_occluded(const Val
     }
     kept.push_back(idx);
   }
-  out->occluded_ = count - int(kept.size());
-  out->pixels_ = std::move(kept);
-  out->every_pixel_ = false;
-  return out;
+  const int occluded = occluded_ + (count - int(kept.size()));
+  return std::shared_ptr<PhotometricFactor>(new PhotometricFactor(*this, std::move(kept), occluded));
 }
 
 int PhotometricFactor::valid_pixels(const Values& values) const {

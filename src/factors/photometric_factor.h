@@ -42,8 +42,9 @@ class PhotometricFactor : public Factor {
   /// times j's depth where it lands, j's depth taken as the smallest decoded depth of the 2×2
   /// stencil (conservative at depth edges, where residuals are unreliable anyway). Pixels where j's
   /// depth is invalid stay. The mask is fixed, so error() and linearize() stay smooth functions of
-  /// the variables; the owner calls this again to refresh it (a new mask replaces the old one).
-  /// Without depth in j: an unmasked copy.
+  /// the variables. It applies to the pixels this factor uses, so the owner refreshes a mask by
+  /// masking a newly built factor (as the slam graph builder does at each level). Without depth in
+  /// j: a copy.
   std::shared_ptr<PhotometricFactor> without_occluded(const Values& values, const Eigen::VectorXd& code_j) const;
   /// Pixels left out by without_occluded() (0 for a factor built by the constructor).
   int occluded_pixels() const { return occluded_; }
@@ -60,6 +61,9 @@ class PhotometricFactor : public Factor {
   bool every_pixel_ = true;     ///< false: only pixels_ are used
   std::vector<int> pixels_;     ///< the pixels used (pixel_share < 1, or occlusions masked)
   int occluded_ = 0;
+
+  /// A copy of `base` that uses `pixels` (its pixel selection and weights are not computed again).
+  PhotometricFactor(const PhotometricFactor& base, std::vector<int> pixels, int occluded);
 
   int used_pixels() const { return every_pixel_ ? i_->level(level_).width() * i_->level(level_).height() : int(pixels_.size()); }
   int pixel(int k) const { return every_pixel_ ? k : pixels_[std::size_t(k)]; }

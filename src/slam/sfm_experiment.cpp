@@ -54,9 +54,12 @@ SfmMetrics sfm_metrics(const std::vector<SfmKeyframe>& kfs, const std::vector<SE
                        const std::vector<Eigen::VectorXd>& codes) {
   SfmMetrics m;
   const EvalOptions eval;  // metric depth: no scale alignment, the default depth range
+  std::vector<ImageF> depth;  // decoded once, for the metric and the scaled numbers
   std::vector<DepthMetrics> per_image;
-  for (std::size_t k = 0; k < kfs.size(); ++k)
-    per_image.push_back(compute_depth_metrics(kfs[k].depth_true, kfs[k].keyframe->depth_image(0, codes[k]), eval));
+  for (std::size_t k = 0; k < kfs.size(); ++k) {
+    depth.push_back(kfs[k].keyframe->depth_image(0, codes[k]));
+    per_image.push_back(compute_depth_metrics(kfs[k].depth_true, depth.back(), eval));
+  }
   const DepthMetricsSummary s = summarize(per_image);
   m.absrel = s.mean.absrel;
   m.pc110 = s.mean.pc110;
@@ -87,7 +90,7 @@ SfmMetrics sfm_metrics(const std::vector<SfmKeyframe>& kfs, const std::vector<SE
   m.translation_error_scaled = std::sqrt(s2 / n);
   std::vector<DepthMetrics> scaled_images;
   for (std::size_t k = 0; k < kfs.size(); ++k) {
-    ImageF d = kfs[k].keyframe->depth_image(0, codes[k]);
+    ImageF& d = depth[k];
     for (std::size_t p = 0; p < d.size(); ++p) d.data()[p] *= float(m.scale);
     scaled_images.push_back(compute_depth_metrics(kfs[k].depth_true, d, eval));
   }
@@ -182,13 +185,15 @@ SfmRun run_sfm(const std::vector<SfmKeyframe>& kfs, unsigned factors, const SfmO
     for (int level = coarsest; level >= 0; --level) {
       FactorList add = level == coarsest ? fixed : FactorList{};
       // Occlusions are masked at the estimate each level starts from.
-      const Values now = level == coarsest || !fo.photometric.mask_occlusions ? values : solver.estimate();
+      const bool mask = fo.photometric.mask_occlusions;
+      const Values now = mask && level != coarsest ? solver.estimate() : Values{};
+      const Values& at = level == coarsest ? values : now;
       for (auto [i, j] : pairs) {
         auto f = std::make_shared<PhotometricFactor>(Key::keyframe_pose(i), Key::keyframe_code(i),
                                                      Key::keyframe_pose(j), kfs[i].keyframe, kfs[j].keyframe, level,
                                                      fo.photometric);
-        if (fo.photometric.mask_occlusions) {
-          auto masked = f->without_occluded(now, now.vector(Key::keyframe_code(j)));
+        if (mask) {
+          auto masked = f->without_occluded(at, at.vector(Key::keyframe_code(j)));
           run.occluded_pixels += masked->occluded_pixels();
           f = std::move(masked);
         }

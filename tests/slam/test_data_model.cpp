@@ -149,6 +149,23 @@ TEST(MapKeyframe, SnapshotsStayConsistentUnderConcurrentPublishing) {
   EXPECT_EQ(kf->snapshot()->version, 21u);
 }
 
+/// Solver options of one iteration per update (the builder tests look at the graph, not the optimum).
+GraphOptions one_iteration() {
+  GraphOptions go;
+  go.max_iterations_per_update = 1;
+  return go;
+}
+
+/// Keyframes a and b added to `builder` and connected, the change solved and committed.
+void add_connected_pair(GraphBuilder& builder, IncrementalSolver& solver, const std::shared_ptr<MapKeyframe>& a,
+                        const std::shared_ptr<MapKeyframe>& b) {
+  GraphBuilder::Change c;
+  builder.add_keyframe(*a, a->snapshot()->T_wk, c);
+  builder.add_keyframe(*b, b->snapshot()->T_wk, c);
+  builder.connect(a, b, false, c);
+  builder.commit(c, solver.update(c.factors, c.values, c.remove));
+}
+
 TEST(GraphBuilder, KeysFactorsAndTheCoarseToFineSchedule) {
   const Fixture f = open_fixture();
   auto a = keyframe_of(f, 0, 0), b = keyframe_of(f, 1, 6);
@@ -210,14 +227,8 @@ TEST(GraphBuilder, MaskingOcclusionsMasksTheFinerFactorsAtTheEstimate) {
   fo.photometric.occlusion_tolerance = 0.01;  // tight, so that the predicted depths leave some pixels out
   GraphBuilder builder(mo, fo, FeatureOptions(), parse_factor_set("pho"), 3);
   EXPECT_TRUE(builder.masks_occlusions());
-  GraphOptions go;
-  go.max_iterations_per_update = 1;
-  IncrementalSolver solver(go);
-  GraphBuilder::Change c;
-  builder.add_keyframe(*a, a->snapshot()->T_wk, c);
-  builder.add_keyframe(*b, b->snapshot()->T_wk, c);
-  builder.connect(a, b, false, c);
-  builder.commit(c, solver.update(c.factors, c.values, c.remove));
+  IncrementalSolver solver(one_iteration());
+  add_connected_pair(builder, solver, a, b);
   // Moving a level finer needs the estimate, and masks both directions at it.
   GraphBuilder::Change without;
   EXPECT_THROW(builder.advance_schedule(without), std::invalid_argument);
@@ -225,18 +236,18 @@ TEST(GraphBuilder, MaskingOcclusionsMasksTheFinerFactorsAtTheEstimate) {
   const Values estimate = solver.estimate();
   builder.advance_schedule(next, &estimate);
   ASSERT_EQ(next.factors.size(), 2u);
-  for (const auto& factor : next.factors) {
-    const auto* pho = dynamic_cast<const PhotometricFactor*>(factor.get());
+  // Factor k is i → j with (i, j) = (a, b), then (b, a).
+  const std::shared_ptr<MapKeyframe> ends[2][2] = {{a, b}, {b, a}};
+  for (int k = 0; k < 2; ++k) {
+    const auto* pho = dynamic_cast<const PhotometricFactor*>(next.factors[k].get());
     ASSERT_NE(pho, nullptr);
     EXPECT_EQ(pho->level(), 0);
     EXPECT_GT(pho->occluded_pixels(), 0);
     // The same mask as the factor's own step at that estimate.
-    const auto unmasked = std::make_shared<PhotometricFactor>(pho->keys()[0], pho->keys()[1], pho->keys()[2],
-                                                              pho == next.factors[0].get() ? a->network() : b->network(),
-                                                              pho == next.factors[0].get() ? b->network() : a->network(),
-                                                              0, fo.photometric);
-    const Key code_j = pho == next.factors[0].get() ? b->code_key() : a->code_key();
-    EXPECT_EQ(unmasked->without_occluded(estimate, estimate.vector(code_j))->valid_pixels(estimate),
+    const auto& [i, j] = ends[k];
+    const PhotometricFactor unmasked(i->pose_key(), i->code_key(), j->pose_key(), i->network(), j->network(), 0,
+                                     fo.photometric);
+    EXPECT_EQ(unmasked.without_occluded(estimate, estimate.vector(j->code_key()))->valid_pixels(estimate),
               pho->valid_pixels(estimate));
   }
 }
@@ -249,14 +260,8 @@ TEST(GraphBuilder, ResamplingReplacesGeometricFactorsEachStep) {
   FactorOptions fo;
   fo.geometric.resample = true;
   GraphBuilder builder(mo, fo, FeatureOptions(), parse_factor_set("pho+geo"), 3);
-  GraphOptions go;
-  go.max_iterations_per_update = 1;
-  IncrementalSolver solver(go);
-  GraphBuilder::Change c;
-  builder.add_keyframe(*a, a->snapshot()->T_wk, c);
-  builder.add_keyframe(*b, b->snapshot()->T_wk, c);
-  builder.connect(a, b, false, c);
-  builder.commit(c, solver.update(c.factors, c.values, c.remove));
+  IncrementalSolver solver(one_iteration());
+  add_connected_pair(builder, solver, a, b);
   const std::size_t factors = solver.num_factors();
   std::vector<int> previous;
   for (std::uint64_t step = 1; step <= 2; ++step) {
