@@ -113,10 +113,15 @@ void BM_PhotometricError(benchmark::State& state) {
   PhotometricOptions o;
   o.threads = int(state.range(0));
   o.min_pixels_per_thread = 1;
+  o.pixel_share = state.range(1) / 100.0;
   const PhotometricFactor f(Key::keyframe_pose(0), Key::keyframe_code(0), Key::keyframe_pose(1), d.i, d.j, 0, o);
   for (auto _ : state) benchmark::DoNotOptimize(f.error(d.values));
 }
-BENCHMARK(BM_PhotometricError)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PhotometricError)
+    ->ArgsProduct({{1, 2}, {100, 35}})
+    ->ArgNames({"threads", "pixel_percent"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_GeometricLinearize(benchmark::State& state) {
   const Data& d = data();

@@ -16,6 +16,10 @@ TrackingProblem make_tracking_problem(const KeyframePyramid& kf) {
     TrackingLevel level;
     level.camera = kf.cameras[l];
     const PinholeCamera& c = level.camera;
+    // Sized for every pixel up front: growing ten arrays pixel by pixel copied and re-faulted them.
+    const std::size_t pixels = std::size_t(img.width()) * std::size_t(img.height());
+    for (auto* a : {&level.x, &level.y, &level.z, &level.intensity}) a->reserve(pixels);
+    for (auto& a : level.jacobian) a.reserve(pixels);
     for (int v = 0; v < img.height(); ++v) {
       for (int u = 0; u < img.width(); ++u) {
         const double d = depth(u, v);
