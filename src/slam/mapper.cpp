@@ -51,12 +51,16 @@ void Mapper::apply(GraphBuilder::Change& change, int iterations) {
     builder_.commit(change, s);
     add_timing(stats_.solver, s.timing);
     int its = s.iterations;
+    stats_.rejected_steps += s.rejected_steps;
+    stats_.factors_relinearized += s.factors_relinearized;
     bool converged = s.converged, failed = s.failed;
     double after = s.error_after;
     if (iterations > 1 && !s.converged && !s.failed) {
       const UpdateStats more = solver_->optimize(iterations - 1);
       add_timing(stats_.solver, more.timing);
       its += more.iterations;
+      stats_.rejected_steps += more.rejected_steps;
+      stats_.factors_relinearized += more.factors_relinearized;
       converged = more.converged;
       failed = more.failed;
       after = more.error_after;

@@ -41,6 +41,8 @@ struct MapEstimate {
 struct MapperStats {
   int steps = 0;
   int iterations = 0;
+  int rejected_steps = 0;          ///< solver steps that raised the error (and were taken back)
+  long factors_relinearized = 0;   ///< factor linearisations by the solver, new factors included
   int one_way_frames = 0;     ///< added in all
   int marginalised = 0;       ///< one-way frames marginalised
   int loops_local = 0;        ///< local loops closed

@@ -83,6 +83,8 @@ nlohmann::json run_summary(System& system, const RunReport& report, const std::o
   j["reprojection_matches"] = m.matches;
   j["mapping_steps"] = m.steps;
   j["solver_iterations"] = m.iterations;
+  j["solver_rejected_steps"] = m.rejected_steps;
+  j["solver_linearisations"] = m.factors_relinearized;
   j["solver_failed"] = m.failed;
   j["wall_s"] = report.wall_s;
   j["fps"] = report.processed / std::max(1e-9, report.wall_s);

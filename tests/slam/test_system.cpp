@@ -132,6 +132,10 @@ TEST(System, OutputsAreReadableByIo) {
     EXPECT_TRUE(j.contains(key)) << key;
   for (const char* stage : {"rectify", "track", "network", "mapping", "features"})
     EXPECT_TRUE(j["timing_ms"].contains(stage)) << stage;
+  // The solver's counters: every factor is linearised at least once, rejected steps are iterations.
+  EXPECT_GT(j["solver_iterations"].get<int>(), 0);
+  EXPECT_LE(j["solver_rejected_steps"].get<int>(), j["solver_iterations"].get<int>());
+  EXPECT_GT(j["solver_linearisations"].get<long>(), 0);
   for (const char* key : {"ate_sim3_rmse_m", "ate_scale", "ate_pairs", "rpe_trans_rmse_m", "rpe_rot_rmse_deg",
                           "depth_absrel", "depth_pc110"})
     EXPECT_TRUE(j["eval"].contains(key)) << key;
