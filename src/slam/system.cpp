@@ -286,6 +286,7 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
   r.id = frame->id;
   r.timestamp = frame->timestamp;
   const auto t0 = StageClock::now();
+  adopt_pending_keyframe();
   if (textureless(*frame)) {
     r.lost = true;
     r.textureless = true;
@@ -308,7 +309,9 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
     // from the scene, a first frame unlike the rest) starts the multi-frame initialisation.
     const bool one_keyframe = keyframes().size() == 1 && loaded_records_.empty() && !localize_;
     lost_with_one_keyframe_ = r.lost && one_keyframe ? lost_with_one_keyframe_ + 1 : 0;
-    if (init_mode_ == InitMode::kAuto && one_keyframe && lost_with_one_keyframe_ >= config_.slam.init.lost_frames) {
+    // (Not while the mapping thread makes a second keyframe: the initial keyframes are made here.)
+    if (init_mode_ == InitMode::kAuto && one_keyframe && pending_keyframe_id_ < 0 &&
+        lost_with_one_keyframe_ >= config_.slam.init.lost_frames) {
       initialisation_ = "multi";
       for (FrameRecord& first : records_)  // the first keyframe is part of the initial graph
         if (first.new_keyframe && first.keyframe == 0) first.initial = true;
@@ -337,15 +340,25 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
       const bool need = r.inlier_ratio < ks.min_inlier_ratio || ratio > ks.max_translation_ratio ||
                         angle > ks.max_rotation_deg ||
                         (ks.max_frames_between > 0 && frames_since_keyframe_ >= ks.max_frames_between && moved);
-      if (need && frames_since_keyframe_ >= ks.min_frames_between && !localize_) {
+      if (need && frames_since_keyframe_ >= ks.min_frames_between && !localize_ && pending_keyframe_id_ < 0) {
         const SE3d T_wc = s->T_wk * r.T_kc;
-        auto kf = make_keyframe(frame, T_wc);
-        r.keyframe = kf->id();
-        r.T_kc = SE3d();
-        r.new_keyframe = true;
+        if (mapping_thread_.joinable() && config_.slam.mapping.keyframes_on_mapping_thread) {
+          // The frame stays tracked against its keyframe until the mapping thread has made it one
+          // (adopt_pending_keyframe); nothing else makes keyframes meanwhile, so its id is known.
+          pending_keyframe_id_ = int(keyframes().size());
+          pending_keyframe_record_ = int(records_.size());
+          Job job{nullptr, frame, T_wc, -1};
+          job.make_keyframe = true;
+          push(job);
+        } else {
+          auto kf = make_keyframe(frame, T_wc);
+          r.keyframe = kf->id();
+          r.T_kc = SE3d();
+          r.new_keyframe = true;
+          push({kf, nullptr, T_wc, -1});
+        }
         frames_since_keyframe_ = 0;
         tracked_since_one_way_ = 0;
-        push({kf, nullptr, T_wc, -1});
       } else if (!localize_ && config_.slam.mapping.one_way_every > 0 &&
                  ++tracked_since_one_way_ >= config_.slam.mapping.one_way_every) {
         tracked_since_one_way_ = 0;
@@ -386,6 +399,7 @@ void System::push(Job job) {
 }
 
 void System::run_job(Job& job, int keyframe_iterations) {
+  if (job.make_keyframe) job.keyframe = make_keyframe(job.frame, job.T_wc);  // timed as network, features, snapshot
   const auto t0 = StageClock::now();
   if (job.keyframe)
     mapper_.add_keyframe(job.keyframe, job.T_wc, keyframe_iterations);
@@ -455,6 +469,7 @@ void System::finish() {
   } else {
     offline_mapping();
   }
+  adopt_pending_keyframe();
   if (!mapper_.keyframes().empty() && !localize_) mapper_.finish(config_.slam.mapping.iterations_new_keyframe * 3);
   retrack_due(0, /*all=*/true);
 }
@@ -475,6 +490,7 @@ void System::retrack_due(int budget, bool all) {
     FrameRecord& r = records_[std::size_t(p.record)];
     if (!all && r.keyframe >= first_active && int(retrack_pending_.size()) <= fe.retrack_max_pending) break;
     retrack_pending_.pop_front();
+    if (r.new_keyframe) continue;  // made a keyframe on the mapping thread after it was tracked
     const auto t0 = StageClock::now();
     std::shared_ptr<const TrackingSnapshot> snap;
     {
@@ -491,6 +507,23 @@ void System::retrack_due(int budget, bool all) {
     std::lock_guard<std::mutex> lock(timing_mutex_);
     timings_.retrack.push_back(ms_since(t0));
   }
+}
+
+void System::adopt_pending_keyframe() {
+  if (pending_keyframe_id_ < 0) return;
+  std::shared_ptr<MapKeyframe> kf;
+  {
+    std::lock_guard<std::mutex> lock(keyframes_mutex_);
+    if (int(keyframes_.size()) <= pending_keyframe_id_) return;
+    kf = keyframes_[std::size_t(pending_keyframe_id_)];
+  }
+  FrameRecord& r = records_[std::size_t(pending_keyframe_record_)];
+  if (kf->frame().id != r.id)
+    throw std::logic_error("System: keyframe " + std::to_string(kf->id()) + " is not the frame it was asked for");
+  r.keyframe = kf->id();
+  r.T_kc = SE3d();
+  r.new_keyframe = true;
+  pending_keyframe_id_ = pending_keyframe_record_ = -1;
 }
 
 Trajectory System::trajectory() const {

@@ -83,6 +83,20 @@ TEST(System, RealtimeModeMapsOnItsOwnThread) {
   EXPECT_EQ(r.report.processed, 60);
   EXPECT_GE(r.system->keyframes().size(), 2u);
   EXPECT_GT(r.system->mapper_stats().steps, 0);
+  // Keyframes are made on the mapping thread (slam.mapping.keyframes_on_mapping_thread): each one
+  // ends up as the keyframe of its own frame's record, at the identity, and of no other record.
+  const auto keyframes = r.system->keyframes();
+  std::vector<int> made_by(keyframes.size(), -1);
+  for (const FrameRecord& rec : r.system->records()) {
+    if (!rec.new_keyframe) continue;
+    ASSERT_GE(rec.keyframe, 0);
+    ASSERT_LT(rec.keyframe, int(keyframes.size()));
+    EXPECT_EQ(made_by[std::size_t(rec.keyframe)], -1) << "keyframe " << rec.keyframe << " made twice";
+    made_by[std::size_t(rec.keyframe)] = rec.id;
+    EXPECT_EQ(keyframes[std::size_t(rec.keyframe)]->frame().id, rec.id);
+    EXPECT_EQ(rec.T_kc.log().norm(), 0.0);
+  }
+  for (std::size_t k = 0; k < made_by.size(); ++k) EXPECT_GE(made_by[k], 0) << "keyframe " << k << " has no record";
   const RunEvaluation ev = evaluate_run(*r.seq, *r.pipeline, *r.system, EvalOptions());
   EXPECT_LT(ev.ate_sim3_rmse_m, 0.1 * ev.path_length_m);
   // The copy of the graph the mapping thread publishes with its estimate (what the live viewer
