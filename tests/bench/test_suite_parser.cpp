@@ -175,7 +175,7 @@ namespace {
 
 // The suites shipped in bench/suites parse (a typo there would only show when someone runs them).
 TEST(SuiteParser, ShippedSuitesParse) {
-  for (const char* name : {"quick", "paper", "synthetic"}) {
+  for (const char* name : {"quick", "paper", "synthetic", "speed"}) {
     const std::string path = std::string(DFSLAM_SOURCE_DIR) + "/bench/suites/" + name + ".yaml";
     Suite s;
     ASSERT_NO_THROW(s = read_suite_file(path)) << path;
