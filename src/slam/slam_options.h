@@ -91,10 +91,11 @@ struct MappingOptions {
   double snapshot_code_change = 0.01;  ///< a keyframe's tracking problem is rebuilt when its code moved this far
   double snapshot_pose_change = 1e-4;  ///< … or its pose (tangent norm)
   int queue_capacity = 8;       ///< realtime mode: keyframes/one-way frames waiting for the mapper at most
-  /// Realtime mode: a new keyframe's network pass, features and first snapshot run on the mapping
-  /// thread, and tracking goes on against the previous keyframes meanwhile (at ~50 ms the network
-  /// pass on the tracking thread cost the next frame or two at 30 Hz). Offline mode is unaffected.
-  bool keyframes_on_mapping_thread = true;
+  /// Realtime mode: a network thread makes new keyframes (network pass, features, first snapshot)
+  /// while tracking goes on against the previous ones (at ~50 ms the network pass on the tracking
+  /// thread cost the next frame or two at 30 Hz; on the mapping thread it waited behind mapping
+  /// steps). Offline mode is unaffected.
+  bool network_thread = true;
   int threads = 2;              ///< keyframes whose tracking snapshot is rebuilt side by side (graph.threads runs the factors)
   void visit(OptionsVisitor& v) {
     v.field("factors", factors, "factors between keyframes: pho, pho+rep, pho+geo or all");
@@ -116,8 +117,8 @@ struct MappingOptions {
     v.field("snapshot_code_change", snapshot_code_change, "rebuild a keyframe's tracking problem when its code moved this far", Range::at_least(0));
     v.field("snapshot_pose_change", snapshot_pose_change, "... or its pose (tangent norm)", Range::at_least(0));
     v.field("queue_capacity", queue_capacity, "realtime: mapping jobs waiting at most", Range::between(1, 10000));
-    v.field("keyframes_on_mapping_thread", keyframes_on_mapping_thread,
-            "realtime: make new keyframes (network, features) on the mapping thread while tracking goes on");
+    v.field("network_thread", network_thread,
+            "realtime: a network thread makes new keyframes (network, features) while tracking goes on");
     v.field("threads", threads, "worker threads rebuilding tracking snapshots of moved keyframes", Range::threads());
   }
 };

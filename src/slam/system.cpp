@@ -66,6 +66,8 @@ System::System(const SystemConfig& config, const net::DepthNet& net, RunMode mod
   if (config.tracker.levels < 1) throw UsageError("track.tracker.levels must be >= 1");
   if (config.slam.mapping.connections < 1) throw UsageError("slam.mapping.connections must be >= 1");
   if (mode_ == RunMode::kRealtime) mapping_thread_ = std::thread([this] { mapping_loop(); });
+  if (mode_ == RunMode::kRealtime && config.slam.mapping.network_thread)
+    network_thread_ = std::thread([this] { network_loop(); });
 }
 
 System::InitMode System::parse_init_mode(const std::string& mode) {
@@ -76,6 +78,7 @@ System::InitMode System::parse_init_mode(const std::string& mode) {
 }
 
 System::~System() {
+  stop_network_thread();
   {
     std::lock_guard<std::mutex> lock(queue_mutex_);
     stop_ = true;
@@ -309,7 +312,7 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
     // from the scene, a first frame unlike the rest) starts the multi-frame initialisation.
     const bool one_keyframe = keyframes().size() == 1 && loaded_records_.empty() && !localize_;
     lost_with_one_keyframe_ = r.lost && one_keyframe ? lost_with_one_keyframe_ + 1 : 0;
-    // (Not while the mapping thread makes a second keyframe: the initial keyframes are made here.)
+    // (Not while the network thread makes a second keyframe: the initial keyframes are made here.)
     if (init_mode_ == InitMode::kAuto && one_keyframe && pending_keyframe_id_ < 0 &&
         lost_with_one_keyframe_ >= config_.slam.init.lost_frames) {
       initialisation_ = "multi";
@@ -342,14 +345,16 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
                         (ks.max_frames_between > 0 && frames_since_keyframe_ >= ks.max_frames_between && moved);
       if (need && frames_since_keyframe_ >= ks.min_frames_between && !localize_ && pending_keyframe_id_ < 0) {
         const SE3d T_wc = s->T_wk * r.T_kc;
-        if (mapping_thread_.joinable() && config_.slam.mapping.keyframes_on_mapping_thread) {
-          // The frame stays tracked against its keyframe until the mapping thread has made it one
+        if (network_thread_.joinable()) {
+          // The frame stays tracked against its keyframe until the network thread has made it one
           // (adopt_pending_keyframe); nothing else makes keyframes meanwhile, so its id is known.
           pending_keyframe_id_ = int(keyframes().size());
           pending_keyframe_record_ = int(records_.size());
-          Job job{nullptr, frame, T_wc, -1};
-          job.make_keyframe = true;
-          push(job);
+          {
+            std::lock_guard<std::mutex> lock(network_mutex_);
+            network_request_ = Job{nullptr, frame, T_wc, -1};
+          }
+          network_cv_.notify_all();
         } else {
           auto kf = make_keyframe(frame, T_wc);
           r.keyframe = kf->id();
@@ -359,7 +364,7 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
         }
         frames_since_keyframe_ = 0;
         tracked_since_one_way_ = 0;
-      } else if (!localize_ && config_.slam.mapping.one_way_every > 0 &&
+      } else if (!localize_ && config_.slam.mapping.one_way_every > 0 && pending_keyframe_id_ < 0 &&
                  ++tracked_since_one_way_ >= config_.slam.mapping.one_way_every) {
         tracked_since_one_way_ = 0;
         bool room;
@@ -399,7 +404,6 @@ void System::push(Job job) {
 }
 
 void System::run_job(Job& job, int keyframe_iterations) {
-  if (job.make_keyframe) job.keyframe = make_keyframe(job.frame, job.T_wc);  // timed as network, features, snapshot
   const auto t0 = StageClock::now();
   if (job.keyframe)
     mapper_.add_keyframe(job.keyframe, job.T_wc, keyframe_iterations);
@@ -459,6 +463,8 @@ void System::mapping_loop() {
 }
 
 void System::finish() {
+  stop_network_thread();  // its last keyframe is queued for mapping first
+  adopt_pending_keyframe();
   if (mapping_thread_.joinable()) {
     {
       std::lock_guard<std::mutex> lock(queue_mutex_);
@@ -490,7 +496,7 @@ void System::retrack_due(int budget, bool all) {
     FrameRecord& r = records_[std::size_t(p.record)];
     if (!all && r.keyframe >= first_active && int(retrack_pending_.size()) <= fe.retrack_max_pending) break;
     retrack_pending_.pop_front();
-    if (r.new_keyframe) continue;  // made a keyframe on the mapping thread after it was tracked
+    if (r.new_keyframe) continue;  // made a keyframe by the network thread after it was tracked
     const auto t0 = StageClock::now();
     std::shared_ptr<const TrackingSnapshot> snap;
     {
@@ -509,14 +515,46 @@ void System::retrack_due(int budget, bool all) {
   }
 }
 
+void System::network_loop() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(network_mutex_);
+      network_cv_.wait(lock, [&] { return network_stop_ || network_request_.has_value(); });
+      if (!network_request_) return;  // stopped, nothing left to make
+      job = std::move(*network_request_);
+      network_request_.reset();
+    }
+    job.keyframe = make_keyframe(job.frame, job.T_wc);  // tracking may use it from here on
+    job.frame = nullptr;
+    const int id = job.keyframe->id();
+    push(std::move(job));
+    {
+      // Only now may the tracking thread adopt it: a one-way frame it queues after adopting
+      // refers to this keyframe, so the keyframe's own job must be in the queue first.
+      std::lock_guard<std::mutex> lock(network_mutex_);
+      network_done_id_ = id;
+    }
+  }
+}
+
+void System::stop_network_thread() {
+  if (!network_thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(network_mutex_);
+    network_stop_ = true;
+  }
+  network_cv_.notify_all();
+  network_thread_.join();
+}
+
 void System::adopt_pending_keyframe() {
   if (pending_keyframe_id_ < 0) return;
-  std::shared_ptr<MapKeyframe> kf;
   {
-    std::lock_guard<std::mutex> lock(keyframes_mutex_);
-    if (int(keyframes_.size()) <= pending_keyframe_id_) return;
-    kf = keyframes_[std::size_t(pending_keyframe_id_)];
+    std::lock_guard<std::mutex> lock(network_mutex_);
+    if (network_done_id_ < pending_keyframe_id_) return;
   }
+  const std::shared_ptr<MapKeyframe> kf = keyframes().at(std::size_t(pending_keyframe_id_));
   FrameRecord& r = records_[std::size_t(pending_keyframe_record_)];
   if (kf->frame().id != r.id)
     throw std::logic_error("System: keyframe " + std::to_string(kf->id()) + " is not the frame it was asked for");

@@ -146,11 +146,10 @@ class System {
  private:
   struct Job {
     std::shared_ptr<MapKeyframe> keyframe;  ///< a new keyframe, or
-    std::shared_ptr<const SlamFrame> frame; ///< a one-way frame, or the frame to make a keyframe of
+    std::shared_ptr<const SlamFrame> frame; ///< a one-way frame (network thread: the frame to make a keyframe of)
     SE3d T_wc;
     int keyframe_id = -1;  ///< the one-way frame's keyframe
     int converge_steps = 0;  ///< after the keyframe: mapping steps until converged, at most this many
-    bool make_keyframe = false;  ///< `frame` becomes a keyframe on the mapping thread (keyframe is null)
   };
   enum class InitMode { kSingle, kMulti, kAuto };
   static InitMode parse_init_mode(const std::string& mode);  ///< throws UsageError naming the choices
@@ -179,9 +178,11 @@ class System {
   /// Re-tracks kept frames (slam.front_end.retrack) whose keyframe left the active window, or past
   /// retrack_max_pending, at most `budget` of them (all pending ones with `all`).
   void retrack_due(int budget, bool all = false);
-  /// A keyframe asked of the mapping thread (slam.mapping.keyframes_on_mapping_thread) that now
-  /// exists becomes its frame's keyframe in the records.
+  /// A keyframe asked of the network thread (slam.mapping.network_thread) whose mapping job is
+  /// queued becomes its frame's keyframe in the records.
   void adopt_pending_keyframe();
+  void network_loop();
+  void stop_network_thread();
 
   SystemConfig config_;
   const net::DepthNet& net_;
@@ -206,6 +207,13 @@ class System {
   bool stop_ = false;
   bool job_running_ = false;  ///< the mapping thread runs a job it took from the queue
   std::thread mapping_thread_;
+  // The network thread (realtime, slam.mapping.network_thread): one keyframe request at a time.
+  std::mutex network_mutex_;
+  std::condition_variable network_cv_;
+  std::optional<Job> network_request_;
+  bool network_stop_ = false;
+  int network_done_id_ = -1;  ///< the last keyframe it made and queued for mapping (network_mutex_)
+  std::thread network_thread_;
   std::mutex timing_mutex_;
 
   std::vector<FrameRecord> records_;
@@ -217,7 +225,7 @@ class System {
   std::optional<int> last_tracked_;     ///< index into records_ of the last tracked frame
   std::optional<SE3d> velocity_;        ///< T_{prev-1}⁻¹ · T_prev
   int frames_since_keyframe_ = 0;
-  /// A keyframe the mapping thread is making: the id it gets and the record of its frame, which
+  /// A keyframe the network thread is making: the id it gets and the record of its frame, which
   /// until then stays tracked against its old keyframe. Tracking thread's; -1: none.
   int pending_keyframe_id_ = -1, pending_keyframe_record_ = -1;
   int tracked_since_one_way_ = 0;

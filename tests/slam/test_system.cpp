@@ -83,7 +83,7 @@ TEST(System, RealtimeModeMapsOnItsOwnThread) {
   EXPECT_EQ(r.report.processed, 60);
   EXPECT_GE(r.system->keyframes().size(), 2u);
   EXPECT_GT(r.system->mapper_stats().steps, 0);
-  // Keyframes are made on the mapping thread (slam.mapping.keyframes_on_mapping_thread): each one
+  // Keyframes are made on the network thread (slam.mapping.network_thread): each one
   // ends up as the keyframe of its own frame's record, at the identity, and of no other record.
   const auto keyframes = r.system->keyframes();
   std::vector<int> made_by(keyframes.size(), -1);
