@@ -53,17 +53,18 @@ struct PhotometricSetup {
     *gv = s[2];
     return true;
   }
+
+  /// Starts loading pixel idx's code Jacobian row (C floats, two cache lines at C = 32): the
+  /// selected pixels are scattered, so the hardware prefetcher misses their rows, and reading them
+  /// is most of the time of linearize() and error().
+  void prefetch_jacobian(int idx) const {
+    const char* row = reinterpret_cast<const char*>(li.jacobian(idx, C));
+    for (int b = 0; b < C * int(sizeof(float)); b += 64) __builtin_prefetch(row + b);
+  }
 };
 
 /// Pixels ahead of the current one whose code Jacobian rows are prefetched.
 constexpr int kPrefetchAhead = 8;
-
-/// Starts loading the code Jacobian row of a pixel ahead: the selected pixels are scattered, so the
-/// hardware prefetcher misses their rows (C floats, two cache lines at C = 32), and reading them is
-/// most of the time of linearize() and error().
-inline void prefetch_row(const float* row, int code_size) {
-  for (int b = 0; b < code_size * int(sizeof(float)); b += 64) __builtin_prefetch(reinterpret_cast<const char*>(row) + b);
-}
 
 }  // namespace
 
@@ -118,7 +119,7 @@ LinearFactor PhotometricFactor::linearize(const Values& values) const {
   const DenseSystem sys = accumulate_dense(
       count, 6 + C, options_.threads_for(count), options_.block_size, [&](int k, float* a, float* b, double* error) {
         const int idx = pixel(k);
-        if (k + kPrefetchAhead < count) prefetch_row(s.li.jacobian(pixel(k + kPrefetchAhead), C), C);
+        if (k + kPrefetchAhead < count) s.prefetch_jacobian(pixel(k + kPrefetchAhead));
         DepthWarp<float>::Point pt;
         float r, gu, gv;
         if (!s.residual(idx, &pt, &r, &gu, &gv)) return false;
@@ -152,7 +153,7 @@ double PhotometricFactor::error(const Values& values) const {
 #pragma omp parallel for num_threads(threads) if (threads > 1) reduction(+ : error) schedule(static)
   for (int k = 0; k < count; ++k) {
     const int idx = pixel(k);
-    if (k + kPrefetchAhead < count) prefetch_row(s.li.jacobian(pixel(k + kPrefetchAhead), s.C), s.C);
+    if (k + kPrefetchAhead < count) s.prefetch_jacobian(pixel(k + kPrefetchAhead));
     DepthWarp<double>::Point pt;
     double r;
     if (!s.residual(idx, &pt, &r, nullptr, nullptr)) continue;

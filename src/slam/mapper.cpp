@@ -49,18 +49,19 @@ void Mapper::apply(GraphBuilder::Change& change, int iterations) {
   if (!change.empty() || iterations > 0) {
     UpdateStats s = solver_->update(change.factors, change.values, change.remove);
     builder_.commit(change, s);
-    add_timing(stats_.solver, s.timing);
+    auto count = [&](const UpdateStats& u) {
+      add_timing(stats_.solver, u.timing);
+      stats_.rejected_steps += u.rejected_steps;
+      stats_.factors_relinearized += u.factors_relinearized;
+    };
+    count(s);
     int its = s.iterations;
-    stats_.rejected_steps += s.rejected_steps;
-    stats_.factors_relinearized += s.factors_relinearized;
     bool converged = s.converged, failed = s.failed;
     double after = s.error_after;
     if (iterations > 1 && !s.converged && !s.failed) {
       const UpdateStats more = solver_->optimize(iterations - 1);
-      add_timing(stats_.solver, more.timing);
+      count(more);
       its += more.iterations;
-      stats_.rejected_steps += more.rejected_steps;
-      stats_.factors_relinearized += more.factors_relinearized;
       converged = more.converged;
       failed = more.failed;
       after = more.error_after;

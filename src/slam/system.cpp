@@ -352,7 +352,7 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
           pending_keyframe_record_ = int(records_.size());
           {
             std::lock_guard<std::mutex> lock(network_mutex_);
-            network_request_ = Job{nullptr, frame, T_wc, -1};
+            network_request_ = KeyframeRequest{frame, T_wc};
           }
           network_cv_.notify_all();
         } else {
@@ -475,7 +475,6 @@ void System::finish() {
   } else {
     offline_mapping();
   }
-  adopt_pending_keyframe();
   if (!mapper_.keyframes().empty() && !localize_) mapper_.finish(config_.slam.mapping.iterations_new_keyframe * 3);
   retrack_due(0, /*all=*/true);
 }
@@ -517,18 +516,17 @@ void System::retrack_due(int budget, bool all) {
 
 void System::network_loop() {
   for (;;) {
-    Job job;
+    KeyframeRequest request;
     {
       std::unique_lock<std::mutex> lock(network_mutex_);
       network_cv_.wait(lock, [&] { return network_stop_ || network_request_.has_value(); });
       if (!network_request_) return;  // stopped, nothing left to make
-      job = std::move(*network_request_);
+      request = std::move(*network_request_);
       network_request_.reset();
     }
-    job.keyframe = make_keyframe(job.frame, job.T_wc);  // tracking may use it from here on
-    job.frame = nullptr;
-    const int id = job.keyframe->id();
-    push(std::move(job));
+    auto kf = make_keyframe(request.frame, request.T_wc);  // tracking may use it from here on
+    const int id = kf->id();
+    push({std::move(kf), nullptr, request.T_wc, -1});
     {
       // Only now may the tracking thread adopt it: a one-way frame it queues after adopting
       // refers to this keyframe, so the keyframe's own job must be in the queue first.

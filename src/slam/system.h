@@ -146,7 +146,7 @@ class System {
  private:
   struct Job {
     std::shared_ptr<MapKeyframe> keyframe;  ///< a new keyframe, or
-    std::shared_ptr<const SlamFrame> frame; ///< a one-way frame (network thread: the frame to make a keyframe of)
+    std::shared_ptr<const SlamFrame> frame; ///< a one-way frame
     SE3d T_wc;
     int keyframe_id = -1;  ///< the one-way frame's keyframe
     int converge_steps = 0;  ///< after the keyframe: mapping steps until converged, at most this many
@@ -210,7 +210,11 @@ class System {
   // The network thread (realtime, slam.mapping.network_thread): one keyframe request at a time.
   std::mutex network_mutex_;
   std::condition_variable network_cv_;
-  std::optional<Job> network_request_;
+  struct KeyframeRequest {
+    std::shared_ptr<const SlamFrame> frame;
+    SE3d T_wc;
+  };
+  std::optional<KeyframeRequest> network_request_;
   bool network_stop_ = false;
   int network_done_id_ = -1;  ///< the last keyframe it made and queued for mapping (network_mutex_)
   std::thread network_thread_;
