@@ -147,6 +147,11 @@ struct FrontEndOptions {
   bool retrack = true;
   int retrack_per_frame = 2;      ///< re-trackings at most per new frame (spreads the work)
   int retrack_max_pending = 300;  ///< frames kept at most (memory): past it the oldest is re-tracked at once
+  /// A frame tracked against the keyframe before it is re-tracked against the next keyframe (made
+  /// after it, so unknown when it was tracked) when that one is nearer in time, and keeps its
+  /// first keyframe when that tracking is lost or fits clearly worse. The TUM clip's frames
+  /// before a keyframe are tracked against one 10 frames back whose depth scale lags.
+  bool retrack_nearest_in_time = true;
   void visit(OptionsVisitor& v) {
     v.field("motion_model", motion_model, "start tracking from the constant-velocity prediction");
     v.field("rotation_hypothesis_deg", rotation_hypothesis_deg,
@@ -168,6 +173,8 @@ struct FrontEndOptions {
     v.field("retrack_per_frame", retrack_per_frame, "re-trackings at most per new frame", Range::between(1, 1000));
     v.field("retrack_max_pending", retrack_max_pending,
             "frames kept for re-tracking at most; past it the oldest is re-tracked at once", Range::between(1, 100000));
+    v.field("retrack_nearest_in_time", retrack_nearest_in_time,
+            "re-track against the next keyframe when it is nearer in time than the one before the frame");
   }
 };
 

@@ -497,21 +497,51 @@ void System::retrack_due(int budget, bool all) {
     retrack_pending_.pop_front();
     if (r.new_keyframe) continue;  // made a keyframe by the network thread after it was tracked
     const auto t0 = StageClock::now();
-    std::shared_ptr<const TrackingSnapshot> snap;
-    {
-      std::lock_guard<std::mutex> lock(keyframes_mutex_);
-      snap = keyframes_[r.keyframe]->snapshot();
-    }
-    // From the pose at the current map (T_kc kept), against the keyframe's current depth; a
-    // second tracking that fails or fits clearly worse leaves the first.
-    const TrackResult t = tracker_.track(*snap->problem, p.frame->pyramid, snap->T_wk * r.T_kc);
-    if (!t.lost && t.inlier_ratio >= r.inlier_ratio - fe.max_inlier_drop) {
+    // From the pose at the current map (T_kc kept), against a keyframe's current depth; a second
+    // tracking that fails or fits clearly worse leaves the first.
+    auto retrack_against = [&](int k) {
+      std::shared_ptr<const TrackingSnapshot> snap, own;
+      {
+        std::lock_guard<std::mutex> lock(keyframes_mutex_);
+        snap = keyframes_[std::size_t(k)]->snapshot();
+        own = keyframes_[std::size_t(r.keyframe)]->snapshot();
+      }
+      const TrackResult t = tracker_.track(*snap->problem, p.frame->pyramid, own->T_wk * r.T_kc);
+      if (t.lost || t.inlier_ratio < r.inlier_ratio - fe.max_inlier_drop) return false;
+      r.keyframe = k;
       r.T_kc = snap->T_wk.inverse() * t.T_wc;
       r.retracked = true;
+      return true;
+    };
+    bool done_next = false;
+    if (fe.retrack_nearest_in_time) {
+      const auto [before, after] = keyframes_around(r.id);
+      if (before == r.keyframe && after >= 0) {
+        int before_frame, after_frame;
+        {
+          std::lock_guard<std::mutex> lock(keyframes_mutex_);
+          before_frame = keyframes_[std::size_t(before)]->frame().id;
+          after_frame = keyframes_[std::size_t(after)]->frame().id;
+        }
+        if (after_frame - r.id < r.id - before_frame) done_next = retrack_against(after);
+      }
     }
+    if (!done_next) retrack_against(r.keyframe);
     std::lock_guard<std::mutex> lock(timing_mutex_);
     timings_.retrack.push_back(ms_since(t0));
   }
+}
+
+std::pair<int, int> System::keyframes_around(int frame_id) const {
+  std::lock_guard<std::mutex> lock(keyframes_mutex_);
+  int before = -1, after = -1;
+  for (const auto& kf : keyframes_) {
+    const int f = kf->frame().id;
+    const auto frame_of = [&](int k) { return keyframes_[std::size_t(k)]->frame().id; };
+    if (f <= frame_id && (before < 0 || f > frame_of(before))) before = kf->id();
+    if (f > frame_id && (after < 0 || f < frame_of(after))) after = kf->id();
+  }
+  return {before, after};
 }
 
 void System::network_loop() {

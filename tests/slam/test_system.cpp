@@ -215,11 +215,29 @@ TEST(System, TrackedFramesAreTrackedAgainOnceTheirKeyframeIsRefined) {
   // Only a second tracking that is lost or fits clearly worse keeps the first pose.
   EXPECT_GE(flagged, frames * 9 / 10);
   EXPECT_EQ(system.timings().retrack.size(), std::size_t(frames));
+  // slam.front_end.retrack_nearest_in_time: frames nearer to the keyframe made after them than to
+  // the one before are re-tracked against the later one, which did not exist when they were tracked.
+  const auto keyframes = system.keyframes();
+  std::vector<int> made_at;
+  for (const auto& kf : keyframes) made_at.push_back(kf->frame().id);
+  int later = 0;
+  for (const FrameRecord& r : system.records()) {
+    if (r.lost || r.new_keyframe || made_at[std::size_t(r.keyframe)] <= r.id) continue;
+    ++later;
+    EXPECT_TRUE(r.retracked) << r.id;
+    int before = -1;  // the frame of the last keyframe made at or before this one
+    for (int f : made_at)
+      if (f <= r.id) before = std::max(before, f);
+    EXPECT_LT(made_at[std::size_t(r.keyframe)] - r.id, r.id - before) << r.id;
+  }
+  EXPECT_GT(later, 0);
 
   config.slam.front_end.retrack = false;
   auto off = feed(*seq, 20, [](int) { return std::optional<std::pair<int, ImageRgb8>>(); }, config);
   EXPECT_EQ(off->retracked(), 0);
   EXPECT_TRUE(off->timings().retrack.empty());
+  for (const FrameRecord& r : off->records())  // tracked frames only know earlier keyframes
+    if (!r.lost) EXPECT_LE(off->keyframes()[std::size_t(r.keyframe)]->frame().id, r.id) << r.id;
 }
 
 TEST(System, FastRotationsKeepTracking) {
