@@ -13,6 +13,7 @@
 
 #include "core/image.h"
 #include "core/pinhole_camera.h"
+#include "factors/proximity_cache.h"
 
 namespace df {
 
@@ -61,11 +62,17 @@ class Keyframe {
   /// The whole decoded proximity / depth map of a level (depth 0 where invalid).
   ImageF proximity_image(int level, const Eigen::VectorXd& code) const;
   ImageF depth_image(int level, const Eigen::VectorXd& code) const;
+  /// The proximity of every pixel of `level` at `code` (row-major, like proximity_image), shared
+  /// with the other callers at the same level and code (factors/proximity_cache.h). Thread-safe.
+  std::shared_ptr<const std::vector<double>> shared_proximity(int level, const Eigen::VectorXd& code) const {
+    return proximity_cache_.proximity(level, levels_[level], code, code_size_);
+  }
 
  private:
   std::vector<KeyframeLevel> levels_;
   double avg_depth_ = 0;
   int code_size_ = 0;
+  ProximityCache proximity_cache_;
 };
 
 /// A keyframe from its level-0 image and camera: the image pyramid (core/pyramid.h, as many levels

@@ -22,6 +22,7 @@ struct PhotometricSetup {
   Eigen::Matrix<S, Eigen::Dynamic, 1> code;
   int C;
   bool exact_gradient;
+  const double* decoded = nullptr;  ///< i's proximity at `code` per pixel, when decoded beforehand
 
   PhotometricSetup(const Keyframe& i, const Keyframe& j, int level, const Values& values, const std::vector<Key>& keys,
                    bool exact)
@@ -39,7 +40,7 @@ struct PhotometricSetup {
   bool residual(int idx, typename DepthWarp<S>::Point* pt, S* r, S* gu, S* gv) const {
     const int w = li.width();
     const int x = idx % w, y = idx / w;
-    const S p = decode_proximity<S>(li.p0.data()[idx], li.jacobian(idx, C), code, C);
+    const S p = decoded ? S(decoded[idx]) : decode_proximity<S>(li.p0.data()[idx], li.jacobian(idx, C), code, C);
     if (!warp.warp(S(x), S(y), p, pt)) return false;
     if (!in_interpolation_domain(lj.width(), lj.height(), pt->u, pt->v)) return false;
     if (gu == nullptr) {
@@ -56,7 +57,7 @@ struct PhotometricSetup {
 
   /// Starts loading pixel idx's code Jacobian row (C floats, two cache lines at C = 32): the
   /// selected pixels are scattered, so the hardware prefetcher misses their rows, and reading them
-  /// is most of the time of linearize() and error().
+  /// is most of the time of linearize(). (error() reads a shared decode instead, proximity_cache.h.)
   void prefetch_jacobian(int idx) const {
     const char* row = reinterpret_cast<const char*>(li.jacobian(idx, C));
     for (int b = 0; b < C * int(sizeof(float)); b += 64) __builtin_prefetch(row + b);
@@ -111,7 +112,9 @@ PhotometricFactor::PhotometricFactor(Key pose_i, Key code_i, Key pose_j, std::sh
 
 LinearFactor PhotometricFactor::linearize(const Values& values) const {
   LinearFactor lf = zero_linear_factor(values);
-  const PhotometricSetup<float> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
+  PhotometricSetup<float> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
+  const auto proximity = i_->shared_proximity(level_, values.vector(keys()[1]));
+  s.decoded = proximity->data();
   const int C = s.C, count = used_pixels();
   const HuberKernel huber{options_.huber_delta};
   const float inv_var = float(1.0 / (options_.sigma * options_.sigma));
@@ -144,7 +147,10 @@ LinearFactor PhotometricFactor::linearize(const Values& values) const {
 }
 
 double PhotometricFactor::error(const Values& values) const {
-  const PhotometricSetup<double> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
+  PhotometricSetup<double> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
+  // The factors from i evaluated at the same candidate step share one decode of i's proximity.
+  const auto proximity = i_->shared_proximity(level_, values.vector(keys()[1]));
+  s.decoded = proximity->data();
   const int count = used_pixels();
   const HuberKernel huber{options_.huber_delta};
   const double inv_var = 1.0 / (options_.sigma * options_.sigma);
@@ -153,7 +159,6 @@ double PhotometricFactor::error(const Values& values) const {
 #pragma omp parallel for num_threads(threads) if (threads > 1) reduction(+ : error) schedule(static)
   for (int k = 0; k < count; ++k) {
     const int idx = pixel(k);
-    if (k + kPrefetchAhead < count) s.prefetch_jacobian(pixel(k + kPrefetchAhead));
     DepthWarp<double>::Point pt;
     double r;
     if (!s.residual(idx, &pt, &r, nullptr, nullptr)) continue;
