@@ -24,9 +24,9 @@ class ProximityCache {
   ProximityCache(const ProximityCache&) {}
   ProximityCache& operator=(const ProximityCache&);
 
-  /// p0 + J·code at every pixel of `level` (row-major, in double as Keyframe::proximity), from the cache when the same level
-  /// and code (bit for bit) were asked for recently. Thread-safe: a second caller of the same
-  /// decode waits for the first one's.
+  /// p0 + J·code at every pixel of `level` (row-major, in double as Keyframe::proximity), from
+  /// the cache when the same level and code (bit for bit) were asked for recently. Thread-safe: a
+  /// second caller of the same decode waits for the first one's.
   std::shared_ptr<const std::vector<double>> proximity(int level, const KeyframeLevel& l, const Eigen::VectorXd& code,
                                                       int code_size) const;
 

@@ -149,8 +149,8 @@ struct FrontEndOptions {
   int retrack_max_pending = 300;  ///< frames kept at most (memory): past it the oldest is re-tracked at once
   /// A frame tracked against the keyframe before it is re-tracked against the next keyframe (made
   /// after it, so unknown when it was tracked) when that one is nearer in time, and keeps its
-  /// first keyframe when that tracking is lost or fits clearly worse. The TUM clip's frames
-  /// before a keyframe are tracked against one 10 frames back whose depth scale lags.
+  /// first keyframe when that tracking is lost or fits clearly worse. (On the TUM clip the frames
+  /// just before a keyframe, tracked against one 10 frames back, lagged by up to 46 mm.)
   bool retrack_nearest_in_time = true;
   void visit(OptionsVisitor& v) {
     v.field("motion_model", motion_model, "start tracking from the constant-velocity prediction");

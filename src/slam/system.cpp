@@ -535,9 +535,9 @@ void System::retrack_due(int budget, bool all) {
 std::pair<int, int> System::keyframes_around(int frame_id) const {
   std::lock_guard<std::mutex> lock(keyframes_mutex_);
   int before = -1, after = -1;
+  const auto frame_of = [&](int k) { return keyframes_[std::size_t(k)]->frame().id; };
   for (const auto& kf : keyframes_) {
     const int f = kf->frame().id;
-    const auto frame_of = [&](int k) { return keyframes_[std::size_t(k)]->frame().id; };
     if (f <= frame_id && (before < 0 || f > frame_of(before))) before = kf->id();
     if (f > frame_id && (after < 0 || f < frame_of(after))) after = kf->id();
   }
