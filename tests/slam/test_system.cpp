@@ -236,8 +236,11 @@ TEST(System, TrackedFramesAreTrackedAgainOnceTheirKeyframeIsRefined) {
   auto off = feed(*seq, 20, [](int) { return std::optional<std::pair<int, ImageRgb8>>(); }, config);
   EXPECT_EQ(off->retracked(), 0);
   EXPECT_TRUE(off->timings().retrack.empty());
-  for (const FrameRecord& r : off->records())  // tracked frames only know earlier keyframes
-    if (!r.lost) EXPECT_LE(off->keyframes()[std::size_t(r.keyframe)]->frame().id, r.id) << r.id;
+  for (const FrameRecord& r : off->records()) {  // tracked frames only know earlier keyframes
+    if (!r.lost) {
+      EXPECT_LE(off->keyframes()[std::size_t(r.keyframe)]->frame().id, r.id) << r.id;
+    }
+  }
 }
 
 TEST(System, FastRotationsKeepTracking) {
