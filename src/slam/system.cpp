@@ -513,35 +513,24 @@ void System::retrack_due(int budget, bool all) {
       r.retracked = true;
       return true;
     };
-    bool done_next = false;
-    if (fe.retrack_nearest_in_time) {
-      const auto [before, after] = keyframes_around(r.id);
-      if (before == r.keyframe && after >= 0) {
-        int before_frame, after_frame;
-        {
-          std::lock_guard<std::mutex> lock(keyframes_mutex_);
-          before_frame = keyframes_[std::size_t(before)]->frame().id;
-          after_frame = keyframes_[std::size_t(after)]->frame().id;
-        }
-        if (after_frame - r.id < r.id - before_frame) done_next = retrack_against(after);
-      }
-    }
-    if (!done_next) retrack_against(r.keyframe);
+    const int next = fe.retrack_nearest_in_time ? later_keyframe_nearer_in_time(r) : -1;
+    if (next < 0 || !retrack_against(next)) retrack_against(r.keyframe);
     std::lock_guard<std::mutex> lock(timing_mutex_);
     timings_.retrack.push_back(ms_since(t0));
   }
 }
 
-std::pair<int, int> System::keyframes_around(int frame_id) const {
+int System::later_keyframe_nearer_in_time(const FrameRecord& r) const {
   std::lock_guard<std::mutex> lock(keyframes_mutex_);
-  int before = -1, after = -1;
-  const auto frame_of = [&](int k) { return keyframes_[std::size_t(k)]->frame().id; };
+  int before = -1, after = -1;  // frame ids of the keyframes made last at or before r and first after it
+  int after_id = -1;
   for (const auto& kf : keyframes_) {
     const int f = kf->frame().id;
-    if (f <= frame_id && (before < 0 || f > frame_of(before))) before = kf->id();
-    if (f > frame_id && (after < 0 || f < frame_of(after))) after = kf->id();
+    if (f <= r.id) before = std::max(before, f);
+    if (f > r.id && (after < 0 || f < after)) after = f, after_id = kf->id();
   }
-  return {before, after};
+  const bool tracked_against_before = before >= 0 && keyframes_[std::size_t(r.keyframe)]->frame().id == before;
+  return tracked_against_before && after_id >= 0 && after - r.id < r.id - before ? after_id : -1;
 }
 
 void System::network_loop() {

@@ -178,9 +178,9 @@ class System {
   /// Re-tracks kept frames (slam.front_end.retrack) whose keyframe left the active window, or past
   /// retrack_max_pending, at most `budget` of them (all pending ones with `all`).
   void retrack_due(int budget, bool all = false);
-  /// The keyframe made last at or before frame `frame_id` and the first one made after it (−1
-  /// where there is none), by frame id.
-  std::pair<int, int> keyframes_around(int frame_id) const;
+  /// The keyframe made first after r's frame when r was tracked against the one made last before
+  /// it and the later one is nearer in time (slam.front_end.retrack_nearest_in_time); else −1.
+  int later_keyframe_nearer_in_time(const FrameRecord& r) const;
   /// A keyframe asked of the network thread (slam.mapping.network_thread) whose mapping job is
   /// queued becomes its frame's keyframe in the records.
   void adopt_pending_keyframe();
