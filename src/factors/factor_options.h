@@ -84,7 +84,13 @@ struct GeometricOptions {
 
 struct ReprojectionOptions {
   double cauchy_scale = 4.0;  ///< [px] Cauchy scale on the reprojection distance (≈ matching noise of BRISK)
-  double sigma = 1.0;         ///< [px] reprojection residual scale
+  /// [px] reprojection residual scale. 4 rather than BRISK's ~1 px: the residual also carries the
+  /// error of the decoded depth at the keypoint (corners sit on depth edges, where the network's
+  /// depth is least sure), and at 1 px the matches outweighed the photometric factors. On nine
+  /// generated loops with seeds nobody tuned on, 1 px broke a living room (90 mm, its rotation
+  /// half the true one) and left three past 0.5 % of the path; 4 px improved all nine (docs/slam.md,
+  /// "Unseen seeds"), but diverges on one tuned office loop that 1 px maps.
+  double sigma = 4.0;
 
   void visit(OptionsVisitor& v) {
     v.field("cauchy_scale", cauchy_scale, "Cauchy scale on the reprojection distance [px]", Range::above(0));

@@ -175,13 +175,15 @@ namespace {
 
 // The suites shipped in bench/suites parse (a typo there would only show when someone runs them).
 TEST(SuiteParser, ShippedSuitesParse) {
-  for (const char* name : {"quick", "paper", "synthetic", "speed"}) {
+  for (const char* name : {"quick", "paper", "synthetic", "speed", "unseen"}) {
     const std::string path = std::string(DFSLAM_SOURCE_DIR) + "/bench/suites/" + name + ".yaml";
     Suite s;
     ASSERT_NO_THROW(s = read_suite_file(path)) << path;
     EXPECT_FALSE(s.sequences.empty()) << path;
   }
   EXPECT_EQ(read_suite_file(std::string(DFSLAM_SOURCE_DIR) + "/bench/suites/synthetic.yaml").sequences.size(), 42u);
+  // Nine loops: three scene families, three seeds nobody tuned on (docs/slam.md, "Unseen seeds").
+  EXPECT_EQ(read_suite_file(std::string(DFSLAM_SOURCE_DIR) + "/bench/suites/unseen.yaml").sequences.size(), 9u);
   // CI runs the quick suite with its bounds: every sequence's trajectory is bounded, so a system
   // that loses any of them fails CI.
   const Suite quick = read_suite_file(std::string(DFSLAM_SOURCE_DIR) + "/bench/suites/quick.yaml");
