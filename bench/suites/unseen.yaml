@@ -1,8 +1,9 @@
 # The unseen-seed suite: nine generated 300-frame loops at the network's 256x192, three scene
 # families with three seeds each (101, 202, 303) that no default was tuned on. The defaults were
 # chosen on seed 11 (bench/suites/speed.yaml's loops) and the TUM clip; this suite shows how far
-# those choices carry (docs/slam.md, "Unseen seeds"). pho+rep, offline. No bounds: one living-room
-# loop diverges at the defaults today, and this suite is there to track it, not to hide it.
+# those choices carry (docs/slam.md, "Unseen seeds"). pho+rep, offline. No bounds: it measures
+# how well defaults generalise (at reprojection sigma 1 px one living room diverged here; at 4 px
+# the worst loop is at 0.51 % of its path), it does not guard a known value.
 #   OMP_WAIT_POLICY=passive dfslam bench bench/suites/unseen.yaml --out bench_unseen
 name: unseen
 tables: {depth: pho+rep, trajectory: pho+rep}
