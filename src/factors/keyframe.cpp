@@ -5,6 +5,7 @@
 
 #include "core/pyramid.h"
 #include "core/proximity.h"
+#include "factors/depth_warp.h"
 
 namespace df {
 namespace {
@@ -44,8 +45,7 @@ Keyframe::Keyframe(std::vector<KeyframeLevel> levels, double avg_depth, int code
 double Keyframe::proximity(int level, int x, int y, const Eigen::VectorXd& code) const {
   const KeyframeLevel& l = levels_[level];
   const int idx = y * l.width() + x;
-  const Eigen::Map<const Eigen::VectorXf> J(l.jacobian(idx, code_size_), code_size_);
-  return double(l.p0(x, y)) + J.cast<double>().dot(code);
+  return decode_proximity<double>(l.p0.data()[idx], l.jacobian(idx, code_size_), code, code_size_);
 }
 
 double Keyframe::depth(int level, int x, int y, const Eigen::VectorXd& code) const {

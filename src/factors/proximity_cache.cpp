@@ -1,5 +1,6 @@
 #include "factors/proximity_cache.h"
 
+#include "factors/depth_warp.h"
 #include "factors/keyframe.h"
 
 namespace df {
@@ -20,13 +21,11 @@ std::shared_ptr<const std::vector<double>> ProximityCache::proximity(int level, 
     entries_.push_back(std::move(hit));
     return entries_.back().proximity;
   }
-  // One pass over J in memory order, the products in double as in decode_proximity.
+  // One pass over J in memory order, in double as the factors' own decode.
   const int n = l.width() * l.height();
   auto p = std::make_shared<std::vector<double>>(static_cast<std::size_t>(n));
-  for (int idx = 0; idx < n; ++idx) {
-    const Eigen::Map<const Eigen::VectorXf> J(l.jacobian(idx, code_size), code_size);
-    (*p)[std::size_t(idx)] = double(l.p0.data()[idx]) + J.cast<double>().dot(code);
-  }
+  for (int idx = 0; idx < n; ++idx)
+    (*p)[std::size_t(idx)] = decode_proximity<double>(l.p0.data()[idx], l.jacobian(idx, code_size), code, code_size);
   if (int(entries_.size()) >= kEntries) entries_.erase(entries_.begin());
   entries_.push_back({level, code, p});
   return p;

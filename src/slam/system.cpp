@@ -527,7 +527,10 @@ int System::later_keyframe_nearer_in_time(const FrameRecord& r) const {
   for (const auto& kf : keyframes_) {
     const int f = kf->frame().id;
     if (f <= r.id) before = std::max(before, f);
-    if (f > r.id && (after < 0 || f < after)) after = f, after_id = kf->id();
+    if (f > r.id && (after < 0 || f < after)) {
+      after = f;
+      after_id = kf->id();
+    }
   }
   const bool tracked_against_before = before >= 0 && keyframes_[std::size_t(r.keyframe)]->frame().id == before;
   return tracked_against_before && after_id >= 0 && after - r.id < r.id - before ? after_id : -1;
