@@ -12,6 +12,8 @@
 # 100 chunks (default) are 5,000 scenes and 100,000 frames (about 12 GB).
 #
 # ROOT (outside the repository) gets data/chunk_NNN, val/, model/, learning_curve.png, run.log.
+# A ROOT without a checkpoint starts from the state kept in the repository (models/training, written
+# by scripts/keep_training.sh ROOT), so a training survives the loss of ROOT with a session's machine.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 root=${1:?usage: train_long.sh ROOT [CHUNKS]}
@@ -23,6 +25,12 @@ iters_per_chunk=${ITERS_PER_CHUNK:-1000}
 # Debian's python3 has matplotlib (python3-matplotlib); a pyenv python3 first in PATH may not.
 python=${PYTHON:-$( [ -x /usr/bin/python3 ] && echo /usr/bin/python3 || echo python3 )}
 mkdir -p "$root/data"
+kept=$here/models/training
+if [ ! -f "$root/model/checkpoint.pt" ] && [ -f "$kept/checkpoint.pt" ]; then
+  mkdir -p "$root/model"
+  cp -r "$kept"/. "$root/model/"
+  echo "$(date -u +%FT%TZ) resuming from $kept ($(grep -o '^it [0-9]*' "$kept/training_log.txt" | tail -1))"
+fi
 export OMP_WAIT_POLICY=passive
 cfg=$root/config.yaml
 cat > "$cfg" <<YAML
