@@ -2,8 +2,8 @@
 # families with three seeds each (101, 202, 303) that no default was tuned on. The defaults were
 # chosen on seed 11 (bench/suites/speed.yaml's loops) and the TUM clip; this suite shows how far
 # those choices carry (docs/slam.md, "Unseen seeds"). pho+rep, offline. No bounds: it measures
-# how well defaults generalise (at reprojection sigma 1 px one living room diverged here; at 4 px
-# the worst loop is at 0.51 % of its path), it does not guard a known value.
+# how well defaults generalise (at reprojection sigma 1 px one living room diverged here; at 3.5 px
+# the worst loop is at 0.54 % of its path), it does not guard a known value.
 #   OMP_WAIT_POLICY=passive dfslam bench bench/suites/unseen.yaml --out bench_unseen
 name: unseen
 tables: {depth: pho+rep, trajectory: pho+rep}

@@ -84,13 +84,13 @@ struct GeometricOptions {
 
 struct ReprojectionOptions {
   double cauchy_scale = 4.0;  ///< [px] Cauchy scale on the reprojection distance (≈ matching noise of BRISK)
-  /// [px] reprojection residual scale. 4 rather than BRISK's ~1 px: the residual also carries the
-  /// error of the decoded depth at the keypoint (corners sit on depth edges, where the network's
-  /// depth is least sure), and at 1 px the matches outweighed the photometric factors. On nine
-  /// generated loops with seeds nobody tuned on, 1 px broke a living room (90 mm, its rotation
-  /// half the true one) and left three past 0.5 % of the path; 4 px improved all nine (docs/slam.md,
-  /// "Unseen seeds"), but diverges on one tuned office loop that 1 px maps.
-  double sigma = 4.0;
+  /// [px] reprojection residual scale. Above BRISK's ~1 px: the residual also carries the error of
+  /// the decoded depth at the keypoint, and at 1 px the matches outweighed the photometric factors.
+  /// The generated loops break on both sides: up to 2.5 px a living room (seed 101, 90 mm, its
+  /// rotation half the true one) and a 600-frame office loop, from 4 px a close-up office loop
+  /// (seed 4242, 66 mm) whose poor predicted depth the weaker matches no longer correct. 3.5 px
+  /// maps all sixteen sequences measured (docs/slam.md, "The reprojection weight between two cliffs").
+  double sigma = 3.5;
 
   void visit(OptionsVisitor& v) {
     v.field("cauchy_scale", cauchy_scale, "Cauchy scale on the reprojection distance [px]", Range::above(0));

@@ -27,11 +27,14 @@ struct GraphOptions {
   /// 5e-3 and 5e-2 rather than 1e-3 and 1e-2: on a generated 150-frame loop `dfslam run` spent a
   /// third of the linearisation time at the same ATE and depth error (docs/slam.md).
   double relinearize_threshold_pose = 5e-3;
-  /// [vector units, e.g. code units] the same for real vectors (codes, points). 0.1 rather than
-  /// 0.05 since the weaker code prior (2026-12-18): the office loop at 256×192 runs 20–26 % faster
-  /// at 7.01 instead of 7.13 mm ATE, the living room 4.66 vs 4.75 mm, the corridor 11.35 vs 11.19,
-  /// the real clip 11.4 vs 9.8 mm (docs/slam.md, "Speed").
-  double relinearize_threshold_vector = 0.1;
+  /// [vector units, e.g. code units] the same for real vectors (codes, points). 0.2 rather than
+  /// 0.1 (2026-12-21): a generated living room whose map never settles (seed 202) relinearised ~120
+  /// factors per iteration and ran at 6.6 frames/s; at 0.2 it runs at 19.9, the seed-11 living room
+  /// 20.8 → 25.2, the office 38.4 → 40.8, the corridor 30.7 → 35.7. It costs some accuracy: ATE up on
+  /// 9 of 16 sequences (+4 to +25 %, that living room +49 %), down on 6 (docs/slam.md,
+  /// "Relinearising codes less often"). 0.05 → 0.1 before had
+  /// bought 20–26 % on the office loop (docs/slam.md, "Speed").
+  double relinearize_threshold_vector = 0.2;
 
   /// Worker threads that linearise and evaluate factors in parallel, one factor per thread at a
   /// time (factors are immutable, graph/factor.h). A factor's own pixel loop then runs on one

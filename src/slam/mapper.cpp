@@ -72,6 +72,9 @@ void Mapper::apply(GraphBuilder::Change& change, int iterations) {
     stats_.iterations += its;
     stats_.failed = stats_.failed || failed;
     converged_ = converged;
+    // Where the mapping time goes (--log-level debug): a map that never counts as converged steps on every frame.
+    spdlog::debug("map step {}: {} iterations, error {:.6g} -> {:.6g}{}", stats_.steps, its, before, after,
+                  converged ? " (converged)" : "");
   }
   ++stats_.steps;
   const auto t0 = StageClock::now();
