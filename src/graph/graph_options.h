@@ -32,8 +32,7 @@ struct GraphOptions {
   /// factors per iteration and ran at 6.6 frames/s; at 0.2 it runs at 19.9, the seed-11 living room
   /// 20.8 → 25.2, the office 38.4 → 40.8, the corridor 30.7 → 35.7. It costs some accuracy: ATE up on
   /// 9 of 16 sequences (+4 to +25 %, that living room +49 %), down on 6 (docs/slam.md,
-  /// "Relinearising codes less often"). 0.05 → 0.1 before had
-  /// bought 20–26 % on the office loop (docs/slam.md, "Speed").
+  /// "Relinearising codes less often"). 0.05 → 0.1 before had bought 20–26 % on the office loop.
   double relinearize_threshold_vector = 0.2;
 
   /// Worker threads that linearise and evaluate factors in parallel, one factor per thread at a
