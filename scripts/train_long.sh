@@ -29,7 +29,7 @@ kept=$here/models/training
 if [ ! -f "$root/model/checkpoint.pt" ] && [ -f "$kept/checkpoint.pt" ]; then
   mkdir -p "$root/model"
   cp -r "$kept"/. "$root/model/"
-  echo "$(date -u +%FT%TZ) resuming from $kept ($(grep -o '^it [0-9]*' "$kept/training_log.txt" | tail -1))"
+  echo "$(date -u +%FT%TZ) starting from the state kept in $kept (the trainer logs the iteration it resumes at)"
 fi
 export OMP_WAIT_POLICY=passive
 cfg=$root/config.yaml
