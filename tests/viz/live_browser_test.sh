@@ -14,7 +14,9 @@ if [ ! -d "$node_modules/playwright-core" ] || [ ! -d "$node_modules/three" ]; t
 fi
 rm -rf "$work" && mkdir -p "$work"
 export OMP_WAIT_POLICY=passive
-# 60 frames at 128x96 of the office loop (the system rectifies them onto its 256x192 camera): long
-# enough (several progress updates, one per 0.5 s) for the page to see the numbers change.
-"$dfslam" synth --scene office --motion loop --frames 60 --size 128x96 --quiet --out "$work/seq"
+# 100 frames at 128x96 of the office loop (the system rectifies them onto its 256x192 camera): long
+# enough (a progress update every 0.5 s, over 4 s or more) for the page to see the numbers change even
+# when its first WebGL draw (SwiftShader, on a loaded CI machine) stalls it for seconds. 60 frames
+# ran in 2.7 s, and one CI run saw a single running state before the finished one.
+"$dfslam" synth --scene office --motion loop --frames 100 --size 128x96 --quiet --out "$work/seq"
 node "$here/web/test/live_browser.mjs" "$dfslam" "$work/seq" "$work" "$work/live_screenshot.png" "$node_modules"
