@@ -150,9 +150,9 @@ void LiveView::publish(System& system, const RunProgress& progress, const ImageR
   }
   if (!current_frame.empty()) u.current_frame = current_frame;
 
-  // Poses from the mapper's estimate (as the trajectory), depth from each keyframe's snapshot: its
-  // version says when the mapper republished it; the cloud is sent again only if the code moved.
-  sent_versions_.resize(keyframes.size(), 0);
+  // Poses and codes from the mapper's estimate (as the trajectory; offline, a keyframe's snapshot
+  // is rebuilt only when tracking uses it, so its code can lag the map's): the cloud is sent again
+  // only if the code moved.
   sent_codes_.resize(keyframes.size());
   for (const auto& kf : keyframes) {
     const int id = kf->id();
@@ -162,9 +162,7 @@ void LiveView::publish(System& system, const RunProgress& progress, const ImageR
     k.version = snapshot->version;
     k.T_wk = id < int(estimate.T_wk.size()) ? estimate.T_wk[id] : snapshot->T_wk;
     u.keyframes.push_back(k);
-    if (sent_versions_[id] == snapshot->version && !finished) continue;
-    sent_versions_[id] = snapshot->version;
-    const Eigen::VectorXd& code = finished && id < int(estimate.codes.size()) ? estimate.codes[id] : snapshot->code;
+    const Eigen::VectorXd& code = id < int(estimate.codes.size()) ? estimate.codes[id] : snapshot->code;
     const double tolerance = finished ? 0.0 : settings_.viz.cloud_code_tolerance;
     const bool moved =
         sent_codes_[id].size() != code.size() || (sent_codes_[id] - code).cwiseAbs().maxCoeff() > tolerance;

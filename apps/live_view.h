@@ -74,7 +74,6 @@ class LiveView {
   std::unique_ptr<ViewerServer> server_;
   std::optional<Trajectory> groundtruth_;
   std::size_t frames_sent_ = 0;               ///< records already sent
-  std::vector<std::uint64_t> sent_versions_;  ///< per keyframe: snapshot version last looked at
   std::vector<Eigen::VectorXd> sent_codes_;   ///< per keyframe: the code its cloud was sent at
   std::size_t bytes_max_ = 0;
   std::vector<double> publish_ms_;            ///< [ms] per running update, on the run's thread

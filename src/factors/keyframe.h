@@ -13,6 +13,7 @@
 
 #include "core/image.h"
 #include "core/pinhole_camera.h"
+#include "factors/pixel_selection.h"
 #include "factors/proximity_cache.h"
 
 namespace df {
@@ -67,12 +68,18 @@ class Keyframe {
   std::shared_ptr<const std::vector<double>> shared_proximity(int level, const Eigen::VectorXd& code) const {
     return proximity_cache_.proximity(level, levels_[level], code, code_size_);
   }
+  /// The `share` of `level`'s pixels with the largest image gradient (factors/pixel_selection.h),
+  /// chosen once and shared by every factor from this keyframe. Thread-safe.
+  std::shared_ptr<const std::vector<int>> strongest_pixels(int level, double share) const {
+    return pixel_selection_.strongest(level, levels_[level], share);
+  }
 
  private:
   std::vector<KeyframeLevel> levels_;
   double avg_depth_ = 0;
   int code_size_ = 0;
   ProximityCache proximity_cache_;
+  PixelSelectionCache pixel_selection_;
 };
 
 /// A keyframe from its level-0 image and camera: the image pyramid (core/pyramid.h, as many levels

@@ -78,17 +78,7 @@ PhotometricFactor::PhotometricFactor(Key pose_i, Key code_i, Key pose_j, std::sh
   if (!i_->has_depth()) throw std::invalid_argument("PhotometricFactor: keyframe i has no depth");
   const KeyframeLevel& li = i_->level(level);
   if (options_.pixel_share < 1) {
-    // The pixels with the largest gradient magnitude of I_i (ties broken by index: deterministic).
-    const int count = li.width() * li.height();
-    std::vector<float> g2(static_cast<std::size_t>(count));
-    for (int k = 0; k < count; ++k) g2[k] = li.gx.data()[k] * li.gx.data()[k] + li.gy.data()[k] * li.gy.data()[k];
-    pixels_.resize(static_cast<std::size_t>(count));
-    for (int k = 0; k < count; ++k) pixels_[k] = k;
-    const int keep = std::max(1, int(std::ceil(options_.pixel_share * count)));
-    std::nth_element(pixels_.begin(), pixels_.begin() + (keep - 1), pixels_.end(),
-                     [&](int a, int b) { return g2[a] > g2[b] || (g2[a] == g2[b] && a < b); });
-    pixels_.resize(static_cast<std::size_t>(keep));
-    std::sort(pixels_.begin(), pixels_.end());  // memory order
+    pixels_ = i_->strongest_pixels(level, options_.pixel_share);  // largest |∇I_i|, memory order
     every_pixel_ = false;
   }
   if (options_.uncertainty_power > 0 && li.has_uncertainty()) {
@@ -189,7 +179,7 @@ PhotometricFactor::PhotometricFactor(const PhotometricFactor& base, std::vector<
       options_(base.options_),
       weights_(base.weights_),
       every_pixel_(false),
-      pixels_(std::move(pixels)),
+      pixels_(std::make_shared<const std::vector<int>>(std::move(pixels))),
       occluded_(occluded) {}
 
 std::shared_ptr<PhotometricFactor> PhotometricFactor::without_occluded(const Values& values,

@@ -59,14 +59,15 @@ class PhotometricFactor : public Factor {
   PhotometricOptions options_;
   std::vector<float> weights_;  ///< per-pixel uncertainty weight; empty: all 1
   bool every_pixel_ = true;     ///< false: only pixels_ are used
-  std::vector<int> pixels_;     ///< the pixels used (pixel_share < 1, or occlusions masked)
+  /// The pixels used (pixel_share < 1: i's selection, shared; occlusions masked: this factor's own).
+  std::shared_ptr<const std::vector<int>> pixels_;
   int occluded_ = 0;
 
   /// A copy of `base` that uses `pixels` (its pixel selection and weights are not computed again).
   PhotometricFactor(const PhotometricFactor& base, std::vector<int> pixels, int occluded);
 
-  int used_pixels() const { return every_pixel_ ? i_->level(level_).width() * i_->level(level_).height() : int(pixels_.size()); }
-  int pixel(int k) const { return every_pixel_ ? k : pixels_[std::size_t(k)]; }
+  int used_pixels() const { return every_pixel_ ? i_->level(level_).width() * i_->level(level_).height() : int(pixels_->size()); }
+  int pixel(int k) const { return every_pixel_ ? k : (*pixels_)[std::size_t(k)]; }
 };
 
 }  // namespace df

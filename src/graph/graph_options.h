@@ -41,7 +41,8 @@ struct GraphOptions {
   /// this count: every factor's model and error is summed in factor order.
   int threads = 2;
 
-  /// Levenberg–Marquardt: initial damping λ of each update (H + λ·diag(H)).
+  /// Levenberg–Marquardt: initial damping λ (H + λ·diag(H)) of a changed problem (factors or
+  /// variables added or removed); on an unchanged one a call goes on with the λ the last one left.
   double lm_initial_lambda = 1e-5;
   /// Levenberg–Marquardt: λ is kept within [min, max]; past max the iteration gives up.
   double lm_min_lambda = 1e-12;
@@ -64,7 +65,7 @@ struct GraphOptions {
     v.field("relinearize_threshold_vector", relinearize_threshold_vector,
             "relinearise a vector (code, point) once it moved this far (norm); 0 = always", Range::at_least(0));
     v.field("threads", threads, "worker threads linearising and evaluating factors, >= 1", Range::threads());
-    v.field("lm_initial_lambda", lm_initial_lambda, "initial Levenberg-Marquardt damping of each update", Range::at_least(0));
+    v.field("lm_initial_lambda", lm_initial_lambda, "initial Levenberg-Marquardt damping of a changed problem (kept while it is unchanged)", Range::at_least(0));
     v.field("lm_min_lambda", lm_min_lambda, "smallest damping", Range::at_least(0));
     v.field("lm_max_lambda", lm_max_lambda, "largest damping; the iteration gives up beyond it", Range::above(0));
     v.field("lm_min_gain_ratio", lm_min_gain_ratio, "accept a step when actual/predicted decrease exceeds this", Range{0, 1, false, true});

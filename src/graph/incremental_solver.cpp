@@ -93,6 +93,8 @@ UpdateStats IncrementalSolver::apply_changes(const std::vector<std::shared_ptr<c
         throw std::invalid_argument("IncrementalSolver: factor on unknown variable " + k.str());
   }
 
+  // A changed problem starts Levenberg–Marquardt's damping again (iterate()).
+  if (!new_factors.empty() || !new_values.empty() || !remove_factors.empty()) lm_restart_ = true;
   for (FactorId id : remove_factors) remove_factor(id);
   add_values(new_values);
   UpdateStats stats;
@@ -301,8 +303,11 @@ UpdateStats IncrementalSolver::iterate(int max_iterations, UpdateStats stats) {
   stats.structure_changed = structure_dirty_;
   prepare();
   stats.timing.structure += ms_since(t);
-  lambda_ = options_.lm_initial_lambda;
-  double nu = 2;
+  // The damping goes on from where the last call left it while the problem is the same: starting
+  // again from lm_initial_lambda would propose, and reject, the very step the last call rejected
+  // (a mapping step after a one-way frame did so three times over on generated loops).
+  if (lm_restart_) lambda_ = options_.lm_initial_lambda, nu_ = 2, lm_restart_ = false;
+  double& nu = nu_;
   bool first = true;
   double F0 = 0;
   Eigen::VectorXd delta, G, Hx, s, rhs, candidate;
@@ -354,6 +359,7 @@ UpdateStats IncrementalSolver::iterate(int max_iterations, UpdateStats stats) {
     if (!ok) {
       if (gauss_newton_ || lambda_ * nu > options_.lm_max_lambda) {
         stats.failed = true;
+        lm_restart_ = true;
         break;
       }
       lambda_ *= nu, nu *= 2;  // more damping makes H + λD positive definite
@@ -398,6 +404,7 @@ UpdateStats IncrementalSolver::iterate(int max_iterations, UpdateStats stats) {
       ++stats.rejected_steps;
       if (lambda_ * nu > options_.lm_max_lambda) {
         stats.converged = true;  // no decrease is possible any more: a (local) minimum
+        lm_restart_ = true;
         break;
       }
       lambda_ *= nu, nu *= 2;
@@ -435,6 +442,7 @@ FactorId IncrementalSolver::marginalize(const std::vector<Key>& keys) {
     theta_.erase(k);
   }
   structure_dirty_ = true;
+  lm_restart_ = true;
   if (!prior_factor) return 0;
   const FactorId id = add_factor(prior_factor);
   Slot& slot = factors_.at(id);

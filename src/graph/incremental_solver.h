@@ -23,7 +23,9 @@
 // by their cached model. So the cost of evaluating a step grows with what moved, as relinearisation
 // does, and a step that relinearises nothing costs no factor evaluation at all. The gain ratio
 // (actual / predicted decrease, predicted by the undamped model) accepts or rejects the step and
-// adapts λ (Nielsen's rule). (Using the trial's new linearisation as its error and keeping it when
+// adapts λ (Nielsen's rule). λ carries over from one call to the next while the problem stays the
+// same (no factor or variable added or removed): a call that starts again from the initial λ would
+// try the very step the last one rejected. (Using the trial's new linearisation as its error and keeping it when
 // the step is accepted, to save the evaluation, was measured slower on generated scenes, where
 // rejected steps then cost full linearisations, and less accurate on the real clip.)
 //
@@ -209,7 +211,9 @@ class IncrementalSolver {
   std::unique_ptr<SparseCholesky> cholesky_;
   bool structure_dirty_ = true;
   bool undamped_factorized_ = false;  ///< the Cholesky holds H itself (not H + λD)
-  double lambda_ = 0;
+  double lambda_ = 0;  ///< Levenberg–Marquardt damping, kept between calls on an unchanged problem
+  double nu_ = 2;      ///< its growth factor after a rejected step
+  bool lm_restart_ = true;  ///< the problem changed (or LM gave up): the next call starts from lm_initial_lambda
 };
 
 }  // namespace df

@@ -33,7 +33,7 @@ std::shared_ptr<const TrackingSnapshot> MapKeyframe::snapshot() const {
   return snapshot_;
 }
 
-void MapKeyframe::publish(const SE3d& T_wk, const Eigen::VectorXd& code, int levels) {
+std::shared_ptr<TrackingSnapshot> MapKeyframe::build(const SE3d& T_wk, const Eigen::VectorXd& code, int levels) const {
   auto s = std::make_shared<TrackingSnapshot>();
   s->T_wk = T_wk;
   s->code = code;
@@ -42,9 +42,46 @@ void MapKeyframe::publish(const SE3d& T_wk, const Eigen::VectorXd& code, int lev
   const int n = std::min<int>(levels, int(frame_->pyramid.size()));
   s->problem = std::make_shared<const TrackingProblem>(
       make_tracking_problem(make_keyframe_pyramid(frame_->gray(), depth, network_->level(0).camera, n, T_wk)));
+  return s;
+}
+
+void MapKeyframe::publish(const SE3d& T_wk, const Eigen::VectorXd& code, int levels) {
+  auto s = build(T_wk, code, levels);
   std::lock_guard<std::mutex> lock(mutex_);
   s->version = ++version_;
   snapshot_ = std::move(s);
+  deferred_.reset();  // the newest code is built
+}
+
+void MapKeyframe::defer_rebuild(const Eigen::VectorXd& code, int levels) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  deferred_ = Deferred{code, levels, ++deferred_serial_};
+}
+
+bool MapKeyframe::rebuild_deferred() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return deferred_.has_value();
+}
+
+std::shared_ptr<const TrackingSnapshot> MapKeyframe::current_snapshot() {
+  std::optional<Deferred> todo;
+  std::shared_ptr<const TrackingSnapshot> base;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!deferred_ || !snapshot_) return snapshot_;
+    todo = deferred_;
+    base = snapshot_;
+  }
+  auto s = build(base->T_wk, todo->code, todo->levels);
+  std::lock_guard<std::mutex> lock(mutex_);
+  // Meanwhile the mapper may have published a snapshot or deferred a newer code: then this build
+  // is not the newest, and the caller gets the current snapshot instead.
+  if (snapshot_ == base && deferred_ && deferred_->serial == todo->serial) {
+    s->version = ++version_;
+    snapshot_ = std::move(s);
+    deferred_.reset();
+  }
+  return snapshot_;
 }
 
 void MapKeyframe::publish_pose(const SE3d& T_wk) {

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "core/se3.h"
 #include "factors/keyframe.h"
@@ -57,6 +58,15 @@ class MapKeyframe {
   /// keyframe's own camera frame, so a pose that moved while the code did not needs a copy with
   /// the new T_wk, not a rebuild (a tenth of the time). Thread-safe.
   void publish_pose(const SE3d& T_wk);
+  /// Defers a rebuild: remembers `code` (and the level count) for the next current_snapshot(),
+  /// leaving the current snapshot as it is. For a keyframe whose code moved but that tracking may
+  /// not use before it moves again (offline mode: Mapper::defer_depth_rebuilds). Thread-safe.
+  void defer_rebuild(const Eigen::VectorXd& code, int levels);
+  /// True while a deferred rebuild waits. Thread-safe.
+  bool rebuild_deferred() const;
+  /// The snapshot tracking should use now: a deferred rebuild is done first, on the calling
+  /// thread, at the current snapshot's pose. Thread-safe.
+  std::shared_ptr<const TrackingSnapshot> current_snapshot();
 
  private:
   int id_;
@@ -67,6 +77,15 @@ class MapKeyframe {
   mutable std::mutex mutex_;
   std::shared_ptr<const TrackingSnapshot> snapshot_;
   std::uint64_t version_ = 0;
+  struct Deferred {
+    Eigen::VectorXd code;
+    int levels = 0;
+    std::uint64_t serial = 0;
+  };
+  std::optional<Deferred> deferred_;  ///< cleared by publish() and by the rebuild that takes it
+  std::uint64_t deferred_serial_ = 0;
+  /// The snapshot at (T_wk, code), not yet published (the work publish() does outside its lock).
+  std::shared_ptr<TrackingSnapshot> build(const SE3d& T_wk, const Eigen::VectorXd& code, int levels) const;
 };
 
 /// Median of the positive entries of a depth map [m]; 0 when there are none.

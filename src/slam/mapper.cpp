@@ -49,8 +49,13 @@ void Mapper::apply(GraphBuilder::Change& change, int iterations) {
   if (!change.empty() || iterations > 0) {
     UpdateStats s = solver_->update(change.factors, change.values, change.remove);
     builder_.commit(change, s);
+    UpdateTiming step_timing;
+    int step_relinearized = 0, step_moved = 0;
     auto count = [&](const UpdateStats& u) {
       add_timing(stats_.solver, u.timing);
+      add_timing(step_timing, u.timing);
+      step_relinearized += u.factors_relinearized;
+      step_moved += u.variables_relinearized;
       stats_.rejected_steps += u.rejected_steps;
       stats_.factors_relinearized += u.factors_relinearized;
     };
@@ -73,8 +78,13 @@ void Mapper::apply(GraphBuilder::Change& change, int iterations) {
     stats_.failed = stats_.failed || failed;
     converged_ = converged;
     // Where the mapping time goes (--log-level debug): a map that never counts as converged steps on every frame.
-    spdlog::debug("map step {}: {} iterations, error {:.6g} -> {:.6g}{}", stats_.steps, its, before, after,
-                  converged ? " (converged)" : "");
+    spdlog::debug("map step {}: {} iterations, error {:.6g} -> {:.6g}{}; {} factors linearised, {} variables moved "
+                  "(of {} factors, {} variables); ms: linearise {:.1f} assemble {:.1f} factorise {:.1f} evaluate {:.1f} "
+                  "structure {:.1f}",
+                  stats_.steps, its, before, after, converged ? " (converged)" : "", step_relinearized, step_moved,
+                  solver_->num_factors(), solver_->num_variables(),
+                  step_timing.linearize, step_timing.assemble, step_timing.factorize, step_timing.evaluate,
+                  step_timing.structure);
   }
   ++stats_.steps;
   const auto t0 = StageClock::now();
@@ -96,7 +106,7 @@ void Mapper::local_loops(const std::shared_ptr<MapKeyframe>& kf, const SE3d& T_w
       continue;
     ++stats_.loop_attempts;
     const auto t0 = StageClock::now();
-    const auto snap = cand->snapshot();
+    const auto snap = cand->current_snapshot();
     const TrackResult r = loop_tracker_.track(*snap->problem, kf->frame().pyramid, T_wk);
     stats_.loops_ms += ms_since(t0);
     if (r.lost || r.inlier_ratio < m.loop_min_inlier_ratio) continue;
@@ -200,6 +210,23 @@ void Mapper::publish_moved(bool all) {
     else if ((snap->T_wk.inverse() * T).log().norm() > options_.mapping.snapshot_pose_change)
       moved.emplace_back(k, false);
   }
+  // Deferred (offline mode): a moved code is only noted, and the keyframe's tracking problem is
+  // rebuilt when tracking asks for it; a pose is published at once (a copy, not a rebuild).
+  int rebuilt = 0;
+  if (defer_rebuilds_ && !all) {
+    std::vector<std::pair<std::size_t, bool>> now;
+    for (const auto& [k, full] : moved) {
+      MapKeyframe& kf = *keyframes_[k];
+      if (!full) {
+        now.emplace_back(k, false);
+        continue;
+      }
+      kf.defer_rebuild(e.codes[k], tracker_options_.levels);
+      if ((kf.snapshot()->T_wk.inverse() * e.T_wk[k]).log().norm() > options_.mapping.snapshot_pose_change)
+        now.emplace_back(k, false);
+    }
+    moved.swap(now);
+  }
   parallel_over(int(moved.size()), options_.mapping.threads, [&](int m) {
     const auto [k, full] = moved[std::size_t(m)];
     if (full)
@@ -207,7 +234,8 @@ void Mapper::publish_moved(bool all) {
     else
       keyframes_[k]->publish_pose(e.T_wk[k]);
   });
-  stats_.snapshots += int(moved.size());
+  for (const auto& [k, full] : moved) rebuilt += full;
+  stats_.snapshots += rebuilt;
   std::lock_guard<std::mutex> lock(estimate_mutex_);
   estimate_ = std::move(e);
 }

@@ -48,7 +48,7 @@ struct MapperStats {
   int loops_local = 0;        ///< local loops closed
   int loop_attempts = 0;      ///< local loop candidates verified by tracking
   int matches = 0;            ///< BRISK matches in reprojection factors
-  int snapshots = 0;          ///< tracking snapshots republished
+  int snapshots = 0;          ///< tracking problems rebuilt by the mapper (deferred ones not counted)
   bool failed = false;        ///< a solver update failed (system not positive definite) at least once
   // Where the mapping time went [ms, totals over the run].
   UpdateTiming solver;        ///< the solver's own breakdown (linearisation, factorisation, ...)
@@ -78,6 +78,12 @@ class Mapper {
   /// Offline end: every pair at level 0, every one-way frame marginalised, iterations to convergence.
   void finish(int iterations);
 
+  /// On: a keyframe whose code moved gets its tracking problem rebuilt when tracking next asks for
+  /// it (MapKeyframe::current_snapshot) rather than after every step. For offline mode, where
+  /// tracking and mapping share a thread: of the active window's ten keyframes tracking uses one or
+  /// two, and the rebuilds of the others were a tenth of the run (docs/slam.md). finish() still
+  /// rebuilds every keyframe.
+  void defer_depth_rebuilds(bool on) { defer_rebuilds_ = on; }
   /// True while pairs are not yet at level 0 or the last step did not converge.
   bool busy() const { return builder_.pairs_in_schedule() > 0 || !converged_; }
   MapEstimate estimate() const;  ///< thread-safe copy
@@ -115,6 +121,7 @@ class Mapper {
   };
   std::vector<OneWay> one_way_;
   bool converged_ = true;
+  bool defer_rebuilds_ = false;
   MapperStats stats_;
   mutable std::mutex estimate_mutex_;
   MapEstimate estimate_;

@@ -65,6 +65,9 @@ System::System(const SystemConfig& config, const net::DepthNet& net, RunMode mod
               places_) {
   if (config.tracker.levels < 1) throw UsageError("track.tracker.levels must be >= 1");
   if (config.slam.mapping.connections < 1) throw UsageError("slam.mapping.connections must be >= 1");
+  // Offline, tracking and mapping share this thread: a keyframe's depth is rebuilt when tracking
+  // uses it. Realtime, the mapping thread rebuilds every moved keyframe, so tracking never waits.
+  mapper_.defer_depth_rebuilds(mode_ == RunMode::kOffline);
   if (mode_ == RunMode::kRealtime) mapping_thread_ = std::thread([this] { mapping_loop(); });
   if (mode_ == RunMode::kRealtime && config.slam.mapping.network_thread)
     network_thread_ = std::thread([this] { network_loop(); });
@@ -213,11 +216,12 @@ void System::track(const SlamFrame& frame, FrameRecord& r) {
   const SE3d T_prev = world_pose(prev);
   const SE3d T_pred = fe.motion_model && velocity_ ? T_prev * *velocity_ : T_prev;
   const int k = closest_keyframe(T_pred, prev.keyframe);
-  std::shared_ptr<const TrackingSnapshot> snap;
+  std::shared_ptr<MapKeyframe> keyframe;
   {
     std::lock_guard<std::mutex> lock(keyframes_mutex_);
-    snap = keyframes_[k]->snapshot();
+    keyframe = keyframes_[k];
   }
+  std::shared_ptr<const TrackingSnapshot> snap = keyframe->current_snapshot();
   TrackResult best = tracker_.track(*snap->problem, frame.pyramid, T_pred);
   // A wrong convergence shows as an implausible step (rotation, translation against the scene's
   // depth) or a sudden drop of the inlier ratio against the previous frame's: then the other
@@ -500,12 +504,14 @@ void System::retrack_due(int budget, bool all) {
     // From the pose at the current map (T_kc kept), against a keyframe's current depth; a second
     // tracking that fails or fits clearly worse leaves the first.
     auto retrack_against = [&](int k) {
-      std::shared_ptr<const TrackingSnapshot> snap, own;
+      std::shared_ptr<MapKeyframe> keyframe;
+      std::shared_ptr<const TrackingSnapshot> own;
       {
         std::lock_guard<std::mutex> lock(keyframes_mutex_);
-        snap = keyframes_[std::size_t(k)]->snapshot();
+        keyframe = keyframes_[std::size_t(k)];
         own = keyframes_[std::size_t(r.keyframe)]->snapshot();
       }
+      const std::shared_ptr<const TrackingSnapshot> snap = keyframe->current_snapshot();
       const TrackResult t = tracker_.track(*snap->problem, p.frame->pyramid, own->T_wk * r.T_kc);
       if (t.lost || t.inlier_ratio < r.inlier_ratio - fe.max_inlier_drop) return false;
       r.keyframe = k;
@@ -619,7 +625,7 @@ int System::relocalise_by_alignment(const SlamFrame& frame, TrackResult& best,
   std::vector<std::shared_ptr<const TrackingSnapshot>> snaps;
   std::vector<const TrackingProblem*> problems;
   for (const auto& kf : keyframes()) {
-    snaps.push_back(kf->snapshot());
+    snaps.push_back(kf->current_snapshot());
     problems.push_back(snaps.back()->problem.get());
   }
   std::vector<RelocalisationResult> candidates = relocalisation_candidates(tracker_, problems, frame.pyramid);

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "graph/incremental_solver.h"
+#include "graph/jacobian_factor.h"
 #include "graph/linear_prior_factor.h"
 #include "graph/pose_prior_factor.h"
 #include "graph/between_factor.h"
@@ -303,6 +304,41 @@ TEST(IncrementalSolver, InsertKeepsTheGivenValuesAndThenOptimisesAsUpdate) {
   EXPECT_THROW(s.insert({}, start), std::invalid_argument);  // the variables exist
   s.optimize(20);
   EXPECT_LT((stacked(s, p.keys) - p.optimum).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+/// r(x) = atan(x₀): from x₀ = 10 the Gauss–Newton step lands near −140, where |r| is larger, so
+/// Levenberg–Marquardt must raise λ a good many times before a step is accepted.
+class AtanFactor : public JacobianFactor {
+ public:
+  explicit AtanFactor(Key key) : JacobianFactor({key}, NoiseModel::isotropic(1, 1.0)) {}
+  Eigen::VectorXd evaluate(const Values& values, std::vector<Eigen::MatrixXd>* jacobians) const override {
+    const double x = values.vector(keys()[0])[0];
+    if (jacobians) (*jacobians)[0] = Eigen::MatrixXd::Constant(1, 1, 1.0 / (1.0 + x * x));
+    return Eigen::VectorXd::Constant(1, std::atan(x));
+  }
+};
+
+TEST(IncrementalSolver, ACallGoesOnWithTheDampingTheLastCallLeft) {
+  // One iteration per call: a call that started again from lm_initial_lambda would propose and
+  // reject the same step every time, and the error would never fall.
+  GraphOptions o = test::batch_options();
+  o.max_iterations_per_update = 1;
+  IncrementalSolver s(o);
+  Values start;
+  start.insert(Key::other(0), Eigen::VectorXd(Eigen::VectorXd::Constant(1, 10.0)));
+  const UpdateStats first = s.update({std::make_shared<AtanFactor>(Key::other(0))}, start);
+  EXPECT_EQ(first.rejected_steps, 1);
+  const double e0 = s.nonlinear_error();
+  int calls = 1;
+  while (s.nonlinear_error() >= e0 && calls < 30) s.optimize(1), ++calls;
+  EXPECT_LT(s.nonlinear_error(), e0);
+  EXPECT_GT(calls, 3);  // it took several raises of λ, spread over the calls
+  // A changed problem starts from lm_initial_lambda again: the new factor's first step is a
+  // Gauss–Newton step (from x = 10 for the new variable: rejected, as the very first one was).
+  Values more;
+  more.insert(Key::other(1), Eigen::VectorXd(Eigen::VectorXd::Constant(1, 10.0)));
+  const UpdateStats added = s.update({std::make_shared<AtanFactor>(Key::other(1))}, more);
+  EXPECT_EQ(added.rejected_steps, 1);
 }
 
 TEST(IncrementalSolver, DampingStepsWithAFreeGauge) {

@@ -118,6 +118,41 @@ TEST(MapKeyframe, APoseOnlyPublishKeepsTheDepthAndMovesThePose) {
   EXPECT_EQ(s3->problem->levels[0].intensity, s2->problem->levels[0].intensity);
 }
 
+TEST(MapKeyframe, ADeferredRebuildIsDoneWhenTrackingAsksForTheSnapshot) {
+  const Fixture f = open_fixture();
+  auto kf = keyframe_of(f, 0, 0);
+  const auto s1 = kf->snapshot();
+  Eigen::VectorXd code = kf->predicted_code();
+  code[0] += 1.0;
+  kf->defer_rebuild(code, 3);
+  EXPECT_TRUE(kf->rebuild_deferred());
+  EXPECT_EQ(kf->snapshot(), s1);  // nothing is built yet
+  SE3d::Tangent xi = SE3d::Tangent::Zero();
+  xi[1] = 0.02;
+  const SE3d moved = s1->T_wk * SE3d::exp(xi);
+  kf->publish_pose(moved);  // a pose published meanwhile keeps the rebuild waiting
+  EXPECT_TRUE(kf->rebuild_deferred());
+  const auto s3 = kf->current_snapshot();
+  EXPECT_FALSE(kf->rebuild_deferred());
+  EXPECT_EQ(s3->version, 3u);
+  EXPECT_EQ(s3->code, code);
+  EXPECT_EQ(s3->T_wk.matrix(), moved.matrix());
+  EXPECT_EQ(kf->snapshot(), s3);
+  EXPECT_EQ(kf->current_snapshot(), s3);  // nothing waits: no second build
+  // Exactly what an immediate publish at that pose and code builds.
+  kf->publish(moved, code, 3);
+  const auto s4 = kf->snapshot();
+  EXPECT_EQ(s4->median_depth, s3->median_depth);
+  EXPECT_EQ(s4->problem->levels[0].z, s3->problem->levels[0].z);
+  // A publish supersedes a deferred code: the newer build wins.
+  Eigen::VectorXd older = code;
+  older[1] -= 0.5;
+  kf->defer_rebuild(older, 3);
+  kf->publish(moved, code, 3);
+  EXPECT_FALSE(kf->rebuild_deferred());
+  EXPECT_EQ(kf->current_snapshot()->code, code);
+}
+
 TEST(MapKeyframe, SnapshotsStayConsistentUnderConcurrentPublishing) {
   const Fixture f = open_fixture();
   auto kf = keyframe_of(f, 0, 0);
