@@ -217,12 +217,13 @@ void Mapper::publish_moved(bool all) {
     std::vector<std::pair<std::size_t, bool>> now;
     for (const auto& [k, full] : moved) {
       MapKeyframe& kf = *keyframes_[k];
-      if (!full) {
-        now.emplace_back(k, false);
+      const auto snap = kf.snapshot();
+      if (!full || !snap) {  // a pose only, or nothing built yet: now
+        now.emplace_back(k, full);
         continue;
       }
       kf.defer_rebuild(e.codes[k], tracker_options_.levels);
-      if ((kf.snapshot()->T_wk.inverse() * e.T_wk[k]).log().norm() > options_.mapping.snapshot_pose_change)
+      if ((snap->T_wk.inverse() * e.T_wk[k]).log().norm() > options_.mapping.snapshot_pose_change)
         now.emplace_back(k, false);
     }
     moved.swap(now);
