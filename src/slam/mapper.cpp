@@ -195,38 +195,26 @@ void Mapper::publish_moved(bool all) {
   // which a slightly stale snapshot does, and are brought up to date at the end.
   const int first_tracked = all ? 0 : std::max(0, int(keyframes_.size()) - options_.mapping.active_window);
   // What moved is decided here; the rebuilds (a depth decode and a tracking problem each) run side
-  // by side, each keyframe publishing its own snapshot.
-  std::vector<std::pair<std::size_t, bool>> moved;  // (index in keyframes_, code moved: full rebuild)
+  // by side, each keyframe publishing its own snapshot. Deferred (offline mode): a moved code is
+  // only noted, the tracking problem rebuilt when tracking asks for it; a moved pose is published
+  // at once (a copy, not a rebuild).
+  const bool defer = defer_rebuilds_ && !all;
+  std::vector<std::pair<std::size_t, bool>> moved;  // (index in keyframes_, full rebuild)
   for (std::size_t k = 0; k < keyframes_.size(); ++k) {
-    const MapKeyframe& kf = *keyframes_[k];
+    MapKeyframe& kf = *keyframes_[k];
     const SE3d T = solver_->pose(kf.pose_key());
     const Eigen::VectorXd c = solver_->vector(kf.code_key());
     e.T_wk.push_back(T);
     e.codes.push_back(c);
     if (kf.id() < first_tracked) continue;
     const auto snap = kf.snapshot();
-    if (!snap || (c - snap->code).norm() > options_.mapping.snapshot_code_change)
+    const bool code_moved = !snap || (c - snap->code).norm() > options_.mapping.snapshot_code_change;
+    if (code_moved && (!defer || !snap)) {
       moved.emplace_back(k, true);
-    else if ((snap->T_wk.inverse() * T).log().norm() > options_.mapping.snapshot_pose_change)
-      moved.emplace_back(k, false);
-  }
-  // Deferred (offline mode): a moved code is only noted, and the keyframe's tracking problem is
-  // rebuilt when tracking asks for it; a pose is published at once (a copy, not a rebuild).
-  int rebuilt = 0;
-  if (defer_rebuilds_ && !all) {
-    std::vector<std::pair<std::size_t, bool>> now;
-    for (const auto& [k, full] : moved) {
-      MapKeyframe& kf = *keyframes_[k];
-      const auto snap = kf.snapshot();
-      if (!full || !snap) {  // a pose only, or nothing built yet: now
-        now.emplace_back(k, full);
-        continue;
-      }
-      kf.defer_rebuild(e.codes[k], tracker_options_.levels);
-      if ((snap->T_wk.inverse() * e.T_wk[k]).log().norm() > options_.mapping.snapshot_pose_change)
-        now.emplace_back(k, false);
+      continue;
     }
-    moved.swap(now);
+    if (code_moved) kf.defer_rebuild(c, tracker_options_.levels);
+    if ((snap->T_wk.inverse() * T).log().norm() > options_.mapping.snapshot_pose_change) moved.emplace_back(k, false);
   }
   parallel_over(int(moved.size()), options_.mapping.threads, [&](int m) {
     const auto [k, full] = moved[std::size_t(m)];
@@ -235,8 +223,7 @@ void Mapper::publish_moved(bool all) {
     else
       keyframes_[k]->publish_pose(e.T_wk[k]);
   });
-  for (const auto& [k, full] : moved) rebuilt += full;
-  stats_.snapshots += rebuilt;
+  for (const auto& [k, full] : moved) stats_.snapshots += full;
   std::lock_guard<std::mutex> lock(estimate_mutex_);
   estimate_ = std::move(e);
 }
