@@ -8,7 +8,7 @@ AppearanceRelocaliser::AppearanceRelocaliser(const LoopClosureOptions& options, 
                                              const TrackerOptions& tracker,
                                              std::shared_ptr<const KeyframePlaces> places)
     : options_(options),
-      detector_(features.keypoints),
+      keypoints_(features.keypoints),
       verifier_(options, features.matching, tracker),
       places_(std::move(places)) {
   if (!places_) throw std::invalid_argument("AppearanceRelocaliser: no place index");
@@ -17,7 +17,8 @@ AppearanceRelocaliser::AppearanceRelocaliser(const LoopClosureOptions& options, 
 std::optional<PlaceMatch> AppearanceRelocaliser::relocalise(const SlamFrame& frame,
                                                             const std::vector<std::shared_ptr<MapKeyframe>>& keyframes) {
   ++attempts_;
-  const FrameFeatures features = detector_.detect(frame.gray());
+  if (!detector_) detector_.emplace(keypoints_);
+  const FrameFeatures features = detector_->detect(frame.gray());
   if (features.size() == 0) return std::nullopt;
   const auto unknown = [&](int id) { return id < 0 || id >= int(keyframes.size()); };
   std::optional<PlaceMatch> best;

@@ -38,7 +38,10 @@ class AppearanceRelocaliser {
 
  private:
   LoopClosureOptions options_;
-  BriskDetector detector_;
+  KeypointOptions keypoints_;
+  // Built on the first lost frame: cv::BRISK's sampling pattern takes 47 MB and ~0.1 s to build,
+  // which most runs, never lost, need not pay.
+  std::optional<BriskDetector> detector_;
   PlaceVerifier verifier_;
   std::shared_ptr<const KeyframePlaces> places_;
   int attempts_ = 0, found_ = 0;

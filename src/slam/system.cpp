@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <spdlog/spdlog.h>
+
 #include "core/error.h"
 #include "core/pyramid.h"
 #include "features/keypoints.h"
@@ -107,13 +109,18 @@ bool System::textureless(const SlamFrame& frame) const {
 
 std::shared_ptr<MapKeyframe> System::make_keyframe(const std::shared_ptr<const SlamFrame>& frame, const SE3d& T_wc) {
   auto t0 = StageClock::now();
-  const net::Prediction p = net_.predict(frame->gray());
-  std::vector<ProximityLevel> levels;
-  for (const net::LevelPrediction& L : p.levels) levels.push_back({L.p0, L.J, L.log_b});
+  net::PredictTiming split;
+  net::Prediction p = net_.predict(frame->gray(), &split);
+  std::vector<ProximityLevel> levels;  // moved, not copied: J is 8 MB at 256x192, in fresh pages
+  for (net::LevelPrediction& L : p.levels) levels.push_back({std::move(L.p0), std::move(L.J), std::move(L.log_b)});
   const net::NetConfig& c = net_.config();
   auto network = std::make_shared<const Keyframe>(
       df::make_keyframe(frame->pyramid, camera_, std::move(levels), c.avg_depth, c.code_size));
   const double network_ms = ms_since(t0);
+  spdlog::debug("network pass for frame {}: {:.1f} ms (features {:.1f}, code {:.1f}, p0 {:.1f}, jacobian {:.1f}, "
+                "upsample {:.1f}, copy {:.1f}; keyframe levels {:.1f})",
+                frame->id, network_ms, split.features, split.code, split.p0, split.jacobian, split.upsample, split.copy,
+                network_ms - split.total());
   t0 = StageClock::now();
   FrameFeatures features;
   if ((factor_set_ & kSfmReprojection) || places_) features = detector_->brisk.detect(frame->gray());
