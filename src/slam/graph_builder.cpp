@@ -32,6 +32,9 @@ GraphBuilder::GraphBuilder(const MappingOptions& mapping, const FactorOptions& f
   if (mapping_.coarsest_level < 0 || mapping_.coarsest_level >= network_levels)
     throw UsageError("slam.mapping.coarsest_level " + std::to_string(mapping_.coarsest_level) +
                      " must be in [0, " + std::to_string(network_levels - 1) + "] (the network's levels)");
+  if (mapping_.finest_level < 0 || mapping_.finest_level > mapping_.coarsest_level)
+    throw UsageError("slam.mapping.finest_level " + std::to_string(mapping_.finest_level) + " must be in [0, " +
+                     std::to_string(mapping_.coarsest_level) + "] (slam.mapping.coarsest_level)");
   if (mapping_.one_way_level < 0 || mapping_.one_way_level >= network_levels)
     throw UsageError("slam.mapping.one_way_level " + std::to_string(mapping_.one_way_level) + " must be in [0, " +
                      std::to_string(network_levels - 1) + "] (the network's levels)");
@@ -63,7 +66,7 @@ int GraphBuilder::restore_pair(const std::shared_ptr<const MapKeyframe>& x, cons
   Pair& p = pairs_[key];
   p.a = x->id() < y->id() ? x : y;
   p.b = x->id() < y->id() ? y : x;
-  p.level = 0;  // a saved map is converged: every pair is at the finest level
+  p.level = mapping_.finest_level;  // a saved map is converged: every pair is at the finest level
   p.loop = loop;
   add_photometric(p, change);
   int matches = 0;
@@ -197,7 +200,7 @@ void GraphBuilder::advance_schedule(Change& change, const Values* estimate) {
       p.geo_ab_id = p.geo_ba_id = 0;
       add_geometric(p, p.geo_ab->resampled(), p.geo_ba->resampled(), change);
     }
-    if (p.level == 0 || !p.photometric) continue;
+    if (p.level <= mapping_.finest_level || !p.photometric) continue;
     if (++p.steps < std::max(1, mapping_.steps_per_level)) continue;
     if (p.pho_ab == 0 || p.pho_ba == 0) continue;  // not committed yet
     if (factors_.photometric.mask_occlusions && estimate == nullptr)
@@ -219,7 +222,7 @@ void GraphBuilder::commit(Change& change, const UpdateStats& stats) {
 }
 
 int GraphBuilder::pairs_in_schedule() const {
-  return int(std::count_if(pairs_.begin(), pairs_.end(), [](const auto& kv) { return kv.second.level > 0; }));
+  return int(std::count_if(pairs_.begin(), pairs_.end(), [this](const auto& kv) { return kv.second.level > mapping_.finest_level; }));
 }
 
 std::vector<GraphEdge> GraphBuilder::edges() const {

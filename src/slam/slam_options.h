@@ -66,7 +66,8 @@ struct MappingOptions {
   std::string factors = "pho+rep";
   int connections = 3;          ///< each new keyframe is connected to the last N keyframes, both directions
   int coarsest_level = 2;       ///< photometric factors of a new pair start at this pyramid level …
-  int steps_per_level = 1;      ///< … and move one level finer after this many mapping steps
+  int steps_per_level = 1;      ///< … and move one level finer after this many mapping steps …
+  int finest_level = 0;         ///< … down to this level (0: the network's full resolution)
   int iterations_per_step = 3;  ///< solver iterations of one mapping step
   int iterations_new_keyframe = 10;  ///< offline: iterations after a new keyframe (mapping to convergence)
   /// The map counts as converged when a mapping step lowers the error by less than this share;
@@ -102,6 +103,7 @@ struct MappingOptions {
     v.field("connections", connections, "a new keyframe is connected to the last N keyframes", Range::between(1, 100));
     v.field("coarsest_level", coarsest_level, "photometric factors of a new pair start at this pyramid level", Range::between(0, 16));
     v.field("steps_per_level", steps_per_level, "mapping steps before a pair's photometric factor moves one level finer", Range::between(1, 1000));
+    v.field("finest_level", finest_level, "finest pyramid level of keyframe pairs' photometric factors (0: full resolution)", Range::between(0, 16));
     v.field("iterations_per_step", iterations_per_step, "solver iterations per mapping step", Range::between(1, 1000));
     v.field("iterations_new_keyframe", iterations_new_keyframe, "offline: solver iterations after a new keyframe", Range::between(1, 1000));
     v.field("converged_relative_decrease", converged_relative_decrease,

@@ -252,6 +252,30 @@ TEST(GraphBuilder, KeysFactorsAndTheCoarseToFineSchedule) {
   EXPECT_EQ(edges.size(), 2u);  // photometric and reprojection between 0 and 1
 }
 
+TEST(GraphBuilder, TheScheduleStopsAtTheFinestLevel) {
+  const Fixture f = open_fixture();
+  auto a = keyframe_of(f, 0, 0), b = keyframe_of(f, 1, 6);
+  MappingOptions mo;
+  mo.coarsest_level = 2;
+  mo.finest_level = 1;
+  GraphBuilder builder(mo, FactorOptions(), FeatureOptions(), parse_factor_set("pho"), 3);
+  IncrementalSolver solver(one_iteration());
+  add_connected_pair(builder, solver, a, b);
+  EXPECT_EQ(builder.pairs_in_schedule(), 1);
+  GraphBuilder::Change next;
+  builder.advance_schedule(next);
+  ASSERT_EQ(next.factors.size(), 2u);
+  EXPECT_EQ(dynamic_cast<const PhotometricFactor&>(*next.factors[0]).level(), 1);
+  builder.commit(next, solver.update(next.factors, next.values, next.remove));
+  EXPECT_EQ(builder.pairs_in_schedule(), 0);
+  GraphBuilder::Change none;
+  builder.advance_schedule(none);
+  EXPECT_TRUE(none.empty()) << "level 1 is the finest: the pair stays there";
+
+  mo.finest_level = 3;  // finer than the coarsest level is a contradiction
+  EXPECT_THROW(GraphBuilder(mo, FactorOptions(), FeatureOptions(), parse_factor_set("pho"), 3), UsageError);
+}
+
 TEST(GraphBuilder, MaskingOcclusionsMasksTheFinerFactorsAtTheEstimate) {
   const Fixture f = open_fixture();
   auto a = keyframe_of(f, 0, 0), b = keyframe_of(f, 1, 6);
