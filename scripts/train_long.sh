@@ -7,7 +7,7 @@
 # the best real-clip prediction are kept in ROOT/model/best. A learning-curve PNG is rewritten
 # after every round. Safe to kill and run again: finished chunks are kept, training resumes.
 #
-#   nohup nice -n 19 scripts/train_long.sh ROOT [CHUNKS] >> ROOT/run.log 2>&1 &
+#   setsid nohup nice -n 19 scripts/train_long.sh ROOT [CHUNKS] >> ROOT/run.log 2>&1 &
 #
 # 100 chunks (default) are 5,000 scenes and 100,000 frames (about 12 GB).
 #
@@ -25,6 +25,13 @@ iters_per_chunk=${ITERS_PER_CHUNK:-1000}
 # Debian's python3 has matplotlib (python3-matplotlib); a pyenv python3 first in PATH may not.
 python=${PYTHON:-$( [ -x /usr/bin/python3 ] && echo /usr/bin/python3 || echo python3 )}
 mkdir -p "$root/data"
+# `nice` alone does not yield to other sessions where the kernel groups processes by session
+# (autogroup: a job started with setsid or nohup from another shell gets an equal share of the
+# CPU, whatever its nice value); lowering the group's own priority does. Only when this script
+# leads its own session (setsid), so that a terminal it was started from keeps its priority.
+if [ -w /proc/self/autogroup ] && [ "$(ps -o sid= -p $$ | tr -d ' ')" = "$$" ]; then
+  echo 19 > /proc/self/autogroup 2>/dev/null || true
+fi
 kept=$here/models/training
 if [ ! -f "$root/model/checkpoint.pt" ] && [ -f "$kept/checkpoint.pt" ]; then
   mkdir -p "$root/model"

@@ -97,7 +97,8 @@ class Mapper {
   /// pose (after finish(): no one-way frame is left). restore rebuilds a saved map's graph before
   /// any other call: `keyframes` are the map's keyframes (ids 0, 1, …, snapshots published), their
   /// variables take the saved estimate exactly (no solver iteration runs), the pairs' factors are
-  /// rebuilt at level 0 and the linear priors re-added as they were.
+  /// rebuilt at the finest level (slam.mapping.finest_level) and the linear priors re-added as
+  /// they were.
   void export_graph(MapState& map) const;
   void restore(const std::vector<std::shared_ptr<MapKeyframe>>& keyframes, const MapState& map);
 
