@@ -3,8 +3,9 @@
 // sections 5, 6) and keeps the bookkeeping the solver does not: which factor id belongs to which
 // pair and level, and the coarse-to-fine photometric schedule. Each keyframe pair (i, j) gets a
 // photometric factor in both directions that starts at MappingOptions::coarsest_level and moves one
-// level finer every steps_per_level mapping steps until level 0; reprojection factors (BRISK matches,
-// both directions) and sparse geometric factors (both directions) are added once.
+// level finer every steps_per_level mapping steps until finest_level (0 by default); reprojection
+// factors (BRISK matches, both directions) and sparse geometric factors (both directions) are
+// added once.
 //
 // The builder only prepares changes; the caller hands each Change to IncrementalSolver::update and
 // then to commit(), which learns the ids the solver gave. Used by the system's mapper; it holds no
