@@ -22,6 +22,7 @@ bin=${DFSLAM_BIN:-$here/build/apps/dfslam}
 real=${DFSLAM_REAL_CLIP:-$here/../shared/data/tum_fr1_xyz_head}
 frames_per_chunk=${FRAMES_PER_CHUNK:-1000}   # 50 scenes x 2 clips x 10 frames
 iters_per_chunk=${ITERS_PER_CHUNK:-1000}
+# LEARNING_RATE (default 0.002) changes Adam's rate from the next round on; the checkpoint resumes.
 # Debian's python3 has matplotlib (python3-matplotlib); a pyenv python3 first in PATH may not.
 python=${PYTHON:-$( [ -x /usr/bin/python3 ] && echo /usr/bin/python3 || echo python3 )}
 mkdir -p "$root/data"
@@ -48,7 +49,7 @@ synth:
     texture_folder: auto
 train:
   batch_size: 8
-  learning_rate: 0.002
+  learning_rate: ${LEARNING_RATE:-0.002}
   lr_decay_start: 1.0
   validate_every: 500
   checkpoint_every: 100

@@ -63,10 +63,12 @@ class Keyframe {
   /// The whole decoded proximity / depth map of a level (depth 0 where invalid).
   ImageF proximity_image(int level, const Eigen::VectorXd& code) const;
   ImageF depth_image(int level, const Eigen::VectorXd& code) const;
-  /// The proximity of every pixel of `level` at `code` (row-major, like proximity_image), shared
-  /// with the other callers at the same level and code (factors/proximity_cache.h). Thread-safe.
-  std::shared_ptr<const std::vector<double>> shared_proximity(int level, const Eigen::VectorXd& code) const {
-    return proximity_cache_.proximity(level, levels_[level], code, code_size_);
+  /// The proximity of every pixel of `level` at `code` (row-major, like proximity_image), or of
+  /// `pixels` only (NaN elsewhere), shared with the other callers at the same level, code and pixel
+  /// set (factors/proximity_cache.h). Thread-safe.
+  std::shared_ptr<const std::vector<double>> shared_proximity(
+      int level, const Eigen::VectorXd& code, const std::shared_ptr<const std::vector<int>>& pixels = nullptr) const {
+    return proximity_cache_.proximity(level, levels_[level], code, code_size_, pixels);
   }
   /// The `share` of `level`'s pixels with the largest image gradient (factors/pixel_selection.h),
   /// chosen once and shared by every factor from this keyframe. Thread-safe.

@@ -103,7 +103,7 @@ PhotometricFactor::PhotometricFactor(Key pose_i, Key code_i, Key pose_j, std::sh
 LinearFactor PhotometricFactor::linearize(const Values& values) const {
   LinearFactor lf = zero_linear_factor(values);
   PhotometricSetup<float> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
-  const auto proximity = i_->shared_proximity(level_, values.vector(keys()[1]));
+  const auto proximity = i_->shared_proximity(level_, values.vector(keys()[1]), pixels_);
   s.decoded = proximity->data();
   const int C = s.C, count = used_pixels();
   const HuberKernel huber{options_.huber_delta};
@@ -139,7 +139,7 @@ LinearFactor PhotometricFactor::linearize(const Values& values) const {
 double PhotometricFactor::error(const Values& values) const {
   PhotometricSetup<double> s(*i_, *j_, level_, values, keys(), options_.exact_image_gradient);
   // The factors from i evaluated at the same candidate step share one decode of i's proximity.
-  const auto proximity = i_->shared_proximity(level_, values.vector(keys()[1]));
+  const auto proximity = i_->shared_proximity(level_, values.vector(keys()[1]), pixels_);
   s.decoded = proximity->data();
   const int count = used_pixels();
   const HuberKernel huber{options_.huber_delta};

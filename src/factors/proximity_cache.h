@@ -24,16 +24,20 @@ class ProximityCache {
   ProximityCache(const ProximityCache&) {}
   ProximityCache& operator=(const ProximityCache&);
 
-  /// p0 + J·code at every pixel of `level` (row-major, in double as Keyframe::proximity), from
-  /// the cache when the same level and code (bit for bit) were asked for recently. Thread-safe: a
-  /// second caller of the same decode waits for the first one's.
+  /// p0 + J·code at every pixel of `level` (row-major, in double as Keyframe::proximity) or, with
+  /// `pixels`, at those pixel indices only (the others are NaN): a factor that uses the strongest
+  /// third of the pixels reads a third of J. From the cache when the same level, code (bit for
+  /// bit) and pixel set (the same object) were asked for recently. Thread-safe: a second caller of
+  /// the same decode waits for the first one's.
   std::shared_ptr<const std::vector<double>> proximity(int level, const KeyframeLevel& l, const Eigen::VectorXd& code,
-                                                      int code_size) const;
+                                                      int code_size,
+                                                      const std::shared_ptr<const std::vector<int>>& pixels = nullptr) const;
 
  private:
   struct Entry {
     int level;
     Eigen::VectorXd code;
+    std::shared_ptr<const std::vector<int>> pixels;  ///< null: every pixel
     std::shared_ptr<const std::vector<double>> proximity;
   };
   mutable std::mutex mutex_;

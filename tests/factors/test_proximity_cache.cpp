@@ -2,6 +2,7 @@
 // as decoding pixel by pixel, one decode per level and code, a bounded number kept, thread-safe.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <thread>
 #include <vector>
 
@@ -23,6 +24,28 @@ TEST(ProximityCache, DecodesEveryPixelLikeProximity) {
       for (int x = 0; x < l.width(); ++x)
         EXPECT_EQ((*p)[std::size_t(y * l.width() + x)], kf->proximity(level, x, y, code)) << x << " " << y;
   }
+}
+
+TEST(ProximityCache, DecodesASelectionOnlyAndKeepsItApart) {
+  std::mt19937 rng(3);
+  const auto kf = test::random_keyframe(rng, 32, 24, 2, 8, 1.7);
+  const Eigen::VectorXd code = test::random_code(rng, 8, 1.0);
+  const auto pixels = kf->strongest_pixels(0, 0.3);
+  ASSERT_GT(pixels->size(), 10u);
+  const auto p = kf->shared_proximity(0, code, pixels);
+  const KeyframeLevel& l = kf->level(0);
+  std::vector<char> chosen(std::size_t(l.width() * l.height()), 0);
+  for (int idx : *pixels) chosen[std::size_t(idx)] = 1;
+  for (int idx = 0; idx < l.width() * l.height(); ++idx) {
+    if (chosen[std::size_t(idx)])
+      EXPECT_EQ((*p)[std::size_t(idx)], kf->proximity(0, idx % l.width(), idx / l.width(), code)) << idx;
+    else
+      EXPECT_TRUE(std::isnan((*p)[std::size_t(idx)])) << idx << ": not selected, not decoded";
+  }
+  EXPECT_EQ(kf->shared_proximity(0, code, pixels), p);  // kept
+  const auto every = kf->shared_proximity(0, code);     // every pixel: another decode
+  EXPECT_NE(every, p);
+  for (std::size_t k = 0; k < every->size(); ++k) EXPECT_FALSE(std::isnan((*every)[k]));
 }
 
 TEST(ProximityCache, OneDecodePerLevelAndCodeAndABoundedNumberKept) {
