@@ -23,6 +23,8 @@ real=${DFSLAM_REAL_CLIP:-$here/../shared/data/tum_fr1_xyz_head}
 frames_per_chunk=${FRAMES_PER_CHUNK:-1000}   # 50 scenes x 2 clips x 10 frames
 iters_per_chunk=${ITERS_PER_CHUNK:-1000}
 # LEARNING_RATE (default 0.002) changes Adam's rate from the next round on; the checkpoint resumes.
+# WEIGHT_AVERAGE (default 0.998) is the decay of the moving average of the weights that is
+# validated and saved (train.weight_average; 0: off); a checkpoint without one starts it.
 # Debian's python3 has matplotlib (python3-matplotlib); a pyenv python3 first in PATH may not.
 python=${PYTHON:-$( [ -x /usr/bin/python3 ] && echo /usr/bin/python3 || echo python3 )}
 mkdir -p "$root/data"
@@ -51,6 +53,7 @@ train:
   batch_size: 8
   learning_rate: ${LEARNING_RATE:-0.002}
   lr_decay_start: 1.0
+  weight_average: ${WEIGHT_AVERAGE:-0.998}
   validate_every: 500
   checkpoint_every: 100
   in_memory_frames: 0

@@ -98,6 +98,15 @@ TrainStats validate(DepthCodeModel& m, const std::vector<TrainingFrame>& val, co
   return s;
 }
 
+/// avg ← d · avg + (1 − d) · weights for every parameter; buffers are copied.
+void blend_weights(DepthCodeModelImpl& avg, DepthCodeModelImpl& weights, double d) {
+  torch::NoGradGuard ng;
+  const auto ap = avg.parameters(), wp = weights.parameters();
+  for (std::size_t i = 0; i < ap.size(); ++i) ap[i].mul_(d).add_(wp[i], 1.0 - d);
+  const auto ab = avg.buffers(), wb = weights.buffers();
+  for (std::size_t i = 0; i < ab.size(); ++i) ab[i].copy_(wb[i]);
+}
+
 std::string format_stats(const char* what, const TrainStats& s) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s it %d loss %.5f recon_l1 %.5f pred_l1 %.5f kl %.3f", what, s.iteration, s.loss,
@@ -124,7 +133,15 @@ TrainStats train_loop(std::size_t n, const FrameGetter& train_frames, const std:
   DepthCodeModel model(config);
   model->to(dev);
   torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(o.learning_rate));
+  // The moving average of the weights (TrainOptions::weight_average), a second model on the device.
+  DepthCodeModel average{nullptr};
+  if (o.weight_average > 0) {
+    average = DepthCodeModel(config);
+    average->to(dev);
+    average->eval();
+  }
   int it = 0;
+  bool have_average = false;
   const std::string ckpt = out_dir + "/checkpoint.pt";
   std::ofstream log(out_dir + "/training_log.txt", std::ios::app);
   if (fs::exists(ckpt)) {
@@ -132,6 +149,11 @@ TrainStats train_loop(std::size_t n, const FrameGetter& train_frames, const std:
       torch::serialize::InputArchive a;
       a.load_from(ckpt, dev);
       model->load(a);
+      torch::serialize::InputArchive aa;
+      if (average && a.try_read("average", aa)) {
+        average->load(aa);
+        have_average = true;
+      }
       torch::serialize::InputArchive oa;
       a.read("optimizer", oa);
       opt.load(oa);
@@ -143,11 +165,13 @@ TrainStats train_loop(std::size_t n, const FrameGetter& train_frames, const std:
     }
     log << "resumed at iteration " << it << "\n";
   }
+  // A new run, or a checkpoint written before the average was switched on, starts it here.
+  if (average && !have_average) blend_weights(*average, *model, 0.0);
   save_net_config(config, out_dir + "/config.json");
   log << "train frames " << n << ", validation frames " << val_frames.size() << ", real evaluation frames "
       << eval_frames.size() << ", batch "
       << o.batch_size << ", lr " << o.learning_rate << ", kl_weight " << o.kl_weight << " (warm-up " << o.kl_warmup
-      << "), device " << (dev.is_cuda() ? "cuda" : "cpu") << "\n";
+      << "), weight average " << o.weight_average << ", device " << (dev.is_cuda() ? "cuda" : "cpu") << "\n";
 
   // Seeded data order: epoch e's permutation depends only on (seed, e), so a resumed run sees the
   // same batches as an uninterrupted one.
@@ -178,11 +202,17 @@ TrainStats train_loop(std::size_t n, const FrameGetter& train_frames, const std:
     opt.save(oa);
     a.write("optimizer", oa);
     a.write("iteration", torch::tensor(static_cast<int64_t>(it)));
+    if (average) {
+      torch::serialize::OutputArchive aa;
+      average->save(aa);
+      a.write("average", aa);
+    }
     a.save_to(ckpt + ".tmp");
     fs::rename(ckpt + ".tmp", ckpt);
-    model->to(torch::kCPU);
-    save_weights(model, out_dir + "/weights.pt");
-    model->to(dev);
+    DepthCodeModel& saved = average ? average : model;
+    saved->to(torch::kCPU);
+    save_weights(saved, out_dir + "/weights.pt");
+    saved->to(dev);
   };
 
   // Scores of the saved weights on the real frames; the best prediction's weights go to best/.
@@ -233,6 +263,9 @@ TrainStats train_loop(std::size_t n, const FrameGetter& train_frames, const std:
     opt.zero_grad();
     l.total.backward();
     opt.step();
+    // Early in a run the average follows the weights more closely ((1 + t) / (10 + t), as is usual
+    // for Polyak averaging), so that it does not keep the random initialisation.
+    if (average) blend_weights(*average, *model, std::min(o.weight_average, (1.0 + it) / (10.0 + it)));
     ++it;
     run_loss += l.total.item<double>();
     ++run_n;
@@ -257,7 +290,7 @@ TrainStats train_loop(std::size_t n, const FrameGetter& train_frames, const std:
       run_n = 0;
     }
     if (o.validate_every > 0 && (it % o.validate_every == 0 || it == o.iterations) && !val_frames.empty()) {
-      const TrainStats v = validate(model, val_frames, o, it, dev);
+      const TrainStats v = validate(average ? average : model, val_frames, o, it, dev);
       log << format_stats("validation", v) << "\n" << std::flush;
       if (!o.quiet) std::fprintf(stderr, "\n%s\n", format_stats("validation", v).c_str());
       last = v;

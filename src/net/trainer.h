@@ -19,6 +19,12 @@ struct TrainOptions {
   /// iterations from lr_decay_start (a fraction of `iterations`), to settle the final weights.
   double lr_decay_start = 0.8;
   double lr_decay_factor = 0.1;
+  /// Decay d of an exponential moving average of the weights (Polyak averaging), kept beside the
+  /// optimiser's weights: validation, the real-clip evaluation and weights.pt use the average,
+  /// which spans about the last 1/(1 − d) steps; the checkpoint keeps both. 0: off (the
+  /// optimiser's weights are saved). At a constant learning rate the real-clip prediction swung by
+  /// ±0.05 absrel from one validation to the next (docs/net.md); the average damps those swings.
+  double weight_average = 0.0;
   /// KL weight β (both codes), reached linearly over kl_warmup iterations from 0: the code first
   /// learns to reconstruct, then is pulled towards N(0, I) so that the zero-mean code prior of the
   /// factor graph matches it (see docs/net.md).
@@ -54,6 +60,7 @@ struct TrainOptions {
     v.field("learning_rate", learning_rate, "Adam learning rate", Range::above(0));
     v.field("lr_decay_start", lr_decay_start, "fraction of the iterations after which the learning rate drops", Range::between(0, 1));
     v.field("lr_decay_factor", lr_decay_factor, "factor of that drop", Range::above_up_to(0, 1));
+    v.field("weight_average", weight_average, "decay of the moving average of the weights that is saved, 0: off", Range{0, 1, false, true});
     v.field("kl_weight", kl_weight, "final KL weight beta", Range::at_least(0));
     v.field("kl_warmup", kl_warmup, "iterations over which beta rises linearly from 0", Range::at_least(0));
     v.field("code_noise", code_noise, "final scale of the code sampling noise (rises with beta)", Range::at_least(0));

@@ -179,16 +179,8 @@ TEST(NetConfig, RejectsImpossibleSizes) {
   EXPECT_EQ(c.to_depth(1.5), 0.0);
 }
 
-TEST(Training, TinyRunDecreasesTheLossAndResumes) {
-  // A small input keeps the run to seconds; the validation set is the training set (the check is
-  // that optimisation works, not that it generalises).
-  NetConfig c = small_config();
-  c.width = 64; c.height = 64; c.cx = 31.5; c.cy = 31.5; c.fx = c.fy = 60;
-  std::vector<TrainingFrame> train;
-  for (unsigned s = 0; s < 4; ++s) train.push_back(plane_frame(c, 100 + s));
-  const std::vector<TrainingFrame> val = train;
-  const fs::path dir = fs::temp_directory_path() / "dfslam_test_net_train";
-  fs::remove_all(dir);
+/// The tiny run's options (no augmentation, so that runs can be compared).
+TrainOptions tiny_options() {
   TrainOptions o;
   o.batch_size = 2;
   o.quiet = true;
@@ -201,6 +193,28 @@ TEST(Training, TinyRunDecreasesTheLossAndResumes) {
   o.augment.brightness = o.augment.contrast = o.augment.gamma = o.augment.noise = 0;
   o.augment.flip_probability = 0;
   o.augment.blur_probability = 0;
+  o.lr_decay_start = 1.0;  // the same rate whatever the iteration count, so that resuming is exact
+  return o;
+}
+
+/// The largest difference between the predicted codes of two saved models on one image.
+double code_difference(const fs::path& a, const fs::path& b, const ImageF& img) {
+  const Eigen::VectorXf ca = DepthNet::load(a.string()).predict(img).code;
+  const Eigen::VectorXf cb = DepthNet::load(b.string()).predict(img).code;
+  return (ca - cb).cwiseAbs().maxCoeff();
+}
+
+TEST(Training, TinyRunDecreasesTheLossAndResumes) {
+  // A small input keeps the run to seconds; the validation set is the training set (the check is
+  // that optimisation works, not that it generalises).
+  NetConfig c = small_config();
+  c.width = 64; c.height = 64; c.cx = 31.5; c.cy = 31.5; c.fx = c.fy = 60;
+  std::vector<TrainingFrame> train;
+  for (unsigned s = 0; s < 4; ++s) train.push_back(plane_frame(c, 100 + s));
+  const std::vector<TrainingFrame> val = train;
+  const fs::path dir = fs::temp_directory_path() / "dfslam_test_net_train";
+  fs::remove_all(dir);
+  TrainOptions o = tiny_options();
   o.iterations = 1;
   const TrainStats first = train_on_frames(train, val, dir.string(), c, o);
   o.iterations = 40;  // resumes from the checkpoint written after iteration 1
@@ -210,6 +224,30 @@ TEST(Training, TinyRunDecreasesTheLossAndResumes) {
   EXPECT_TRUE(fs::exists(dir / "weights.pt"));
   EXPECT_NO_THROW(DepthNet::load(dir.string()));
   fs::remove_all(dir);
+}
+
+TEST(Training, TheWeightAverageIsSavedAndResumesExactly) {
+  NetConfig c = small_config();
+  c.width = 64; c.height = 64; c.cx = 31.5; c.cy = 31.5; c.fx = c.fy = 60;
+  std::vector<TrainingFrame> train;
+  for (unsigned s = 0; s < 4; ++s) train.push_back(plane_frame(c, 100 + s));
+  const fs::path root = fs::temp_directory_path() / "dfslam_test_net_average";
+  fs::remove_all(root);
+  TrainOptions o = tiny_options();
+  o.iterations = 30;
+  train_on_frames(train, {}, (root / "plain").string(), c, o);  // the optimiser's own weights
+  o.weight_average = 0.9;
+  train_on_frames(train, {}, (root / "whole").string(), c, o);
+  o.iterations = 20;  // interrupted after 20 steps, then resumed to 30
+  train_on_frames(train, {}, (root / "resumed").string(), c, o);
+  o.iterations = 30;
+  train_on_frames(train, {}, (root / "resumed").string(), c, o);
+  const ImageF img = train[0].gray;
+  // The saved weights are the average, not the last step's weights...
+  EXPECT_GT(code_difference(root / "plain", root / "whole", img), 1e-3);
+  // ...and the average survives the checkpoint: a resumed run saves what an uninterrupted one does.
+  EXPECT_LT(code_difference(root / "whole", root / "resumed", img), 1e-6);
+  fs::remove_all(root);
 }
 
 TEST(Training, AugmentFlipMirrorsImageAndDepth) {
