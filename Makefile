@@ -28,7 +28,7 @@ test-sanitize: setup
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L '^(core|io|fuzz)$$'
 
 # The slam tests (snapshots under concurrent tracking and mapping, the realtime system) under
-# ThreadSanitizer. Not in CI (a second full build): run it when touching the system's threads.
+# ThreadSanitizer, in CI after test-sanitize (its build and run add about 9 minutes on 2 cores).
 # libgomp is not built with TSan, so the barriers of an OpenMP region are invisible to it and its
 # workers' writes "race" with the code after the region: OMP_THREAD_LIMIT=1 runs every region on
 # the thread that opens it, and what TSan checks is dfslam's own threads (tracking, mapping).
