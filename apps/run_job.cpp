@@ -195,6 +195,8 @@ void print_run_result(const RunResult& r, std::FILE* out) {
     if (e.contains("depth_absrel"))
       std::fprintf(out, "; keyframe depth absrel %.3f, pc110 %.3f (%d keyframes)", e["depth_absrel"].get<double>(),
                    e["depth_pc110"].get<double>(), e["depth_keyframes"].get<int>());
+    if (e.contains("depth_scale"))
+      std::fprintf(out, " (the keyframes' own depth scale %.3f)", e["depth_scale"].get<double>());
     std::fprintf(out, "\n");
   }
   if (s.contains("map_saved")) std::fprintf(out, "map saved to %s\n", s["map_saved"].get<std::string>().c_str());

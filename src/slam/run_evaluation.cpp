@@ -1,5 +1,6 @@
 #include "slam/run_evaluation.h"
 
+#include <algorithm>
 #include <spdlog/spdlog.h>
 
 #include "core/error.h"
@@ -44,7 +45,11 @@ RunEvaluation evaluate_run(const Sequence& seq, const FramePipeline& pipeline, S
   depth_options.depth_scale = ate.scale;
   depth_options.depth_scale_alignment = "none";
   const MapEstimate e = system.estimate();
+  EvalOptions median_options = options;
+  median_options.depth_scale = 1;
+  median_options.depth_scale_alignment = "median";
   std::vector<DepthMetrics> per_keyframe;
+  std::vector<double> own_scales;
   for (const auto& kf : system.keyframes()) {
     const int index = kf->frame().id;
     if (index < 0 || std::size_t(index) >= seq.size() || !seq.info(std::size_t(index)).has_depth()) continue;
@@ -52,7 +57,14 @@ RunEvaluation evaluate_run(const Sequence& seq, const FramePipeline& pipeline, S
     const Frame f = seq.load(std::size_t(index));
     if (!f.depth) continue;
     const ImageF truth = pipeline.depth(*f.depth, seq.calibration().depth_camera());
-    per_keyframe.push_back(compute_depth_metrics(truth, kf->network()->depth_image(0, e.codes[kf->id()]), depth_options));
+    const ImageF depth = kf->network()->depth_image(0, e.codes[kf->id()]);
+    per_keyframe.push_back(compute_depth_metrics(truth, depth, depth_options));
+    const DepthMetrics own = compute_depth_metrics(truth, depth, median_options);
+    if (own.pixels > 0) own_scales.push_back(own.scale);
+  }
+  if (!own_scales.empty()) {
+    std::nth_element(own_scales.begin(), own_scales.begin() + own_scales.size() / 2, own_scales.end());
+    r.depth_scale = own_scales[own_scales.size() / 2];
   }
   const DepthMetricsSummary s = summarize(per_keyframe);
   if (s.images > 0) {

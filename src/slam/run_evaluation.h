@@ -22,6 +22,10 @@ struct RunEvaluation {
   double rpe_rot_rmse_deg = 0;
   int rpe_pairs = 0;
   std::optional<double> depth_absrel, depth_pc110;  ///< over keyframes with sensor depth
+  /// The keyframes' own depth scale: the median over keyframes of median(sensor / decoded depth).
+  /// Beside ate_scale it shows whether the map's depth and its trajectory agree in scale (a
+  /// consistent monocular map has both equal; depth_absrel is measured at ate_scale).
+  std::optional<double> depth_scale;
   int depth_keyframes = 0;
   double path_length_m = 0;  ///< of the ground truth over the evaluated span
 };

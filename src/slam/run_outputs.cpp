@@ -114,6 +114,7 @@ nlohmann::json run_summary(System& system, const RunReport& report, const std::o
       e["depth_pc110"] = *ev->depth_pc110;
       e["depth_keyframes"] = ev->depth_keyframes;
     }
+    if (ev->depth_scale) e["depth_scale"] = *ev->depth_scale;
     j["eval"] = e;
   }
   return j;

@@ -62,6 +62,11 @@ TEST(System, TracksAGeneratedLoopWithBoundedError) {
   EXPECT_LT(ev.ate_sim3_rmse_m, 0.05 * ev.path_length_m);
   ASSERT_TRUE(ev.depth_absrel.has_value());
   EXPECT_LT(*ev.depth_absrel, 0.5);
+  // The map's depth and its trajectory agree in scale (both against the ground truth). Not closely
+  // on 90 frames of this orbit (0.87 against 1.04): early on, the orbit's angle trades against the
+  // predicted depth relief, which wider baselines resolve (within 3 % on the 300-frame loops).
+  ASSERT_TRUE(ev.depth_scale.has_value());
+  EXPECT_NEAR(std::log(*ev.depth_scale / ev.ate_scale), 0.0, std::log(1.3)) << *ev.depth_scale << " vs " << ev.ate_scale;
 }
 
 TEST(System, OfflineModeIsDeterministic) {
@@ -151,7 +156,7 @@ TEST(System, OutputsAreReadableByIo) {
   EXPECT_LE(j["solver_rejected_steps"].get<int>(), j["solver_iterations"].get<int>());
   EXPECT_GT(j["solver_linearisations"].get<long>(), 0);
   for (const char* key : {"ate_sim3_rmse_m", "ate_scale", "ate_pairs", "rpe_trans_rmse_m", "rpe_rot_rmse_deg",
-                          "depth_absrel", "depth_pc110"})
+                          "depth_absrel", "depth_pc110", "depth_scale"})
     EXPECT_TRUE(j["eval"].contains(key)) << key;
 }
 
