@@ -13,6 +13,19 @@ struct KeypointOptions {
   /// still leaves 600–900 candidates on a TUM fr1/xyz frame at 256×192, more than the cap keeps;
   /// lower thresholds only add weak corners (fewer inliers per keypoint, docs/features.md).
   int threshold = 30;
+  /// Low-contrast images: when fewer than min_candidates corners pass `threshold`, detection runs
+  /// again at half the threshold, and so on down to min_threshold (min_threshold ≥ threshold: off,
+  /// the default). Rendered rooms at 256×192 gave keyframes 3–22 keypoints at 30, too few to match
+  /// a loop that had come back to within 0.1 m and 6° of its start; at 8 the 600-frame office loops
+  /// close their loops (ATE 33.1 → 22.9 and 46.6 → 38.8 mm), but wide-baseline loops then cost two
+  /// 300-frame loops their 0.5 % (docs/features.md, "Low-contrast frames"). Textured frames (TUM
+  /// fr1/xyz: 600–900 candidates) are detected once either way.
+  int min_candidates = 150;
+  int min_threshold = 30;
+  /// The keyframe pairs' reprojection factors match only the keypoints whose corner score passes
+  /// `threshold`; those found below it serve place recognition and loop verification. All of them
+  /// in the pairs made the generated corridor (seed 11) 10.0 → 18.8 mm (docs/features.md).
+  bool pairs_at_threshold = true;
   /// BRISK scale-space octaves: layers at scales 1, 1.5, 2, 3, … (2 octaves: 4 layers, down to
   /// 85×64). 0: the single full-resolution layer, with which the widest fr1/xyz pair (frames
   /// 0–36) failed; a third octave (scales 4, 6) has almost no room inside BRISK's border (56
@@ -40,6 +53,9 @@ struct KeypointOptions {
 
   void visit(OptionsVisitor& v) {
     v.field("threshold", threshold, "BRISK/AGAST detection threshold on 8-bit intensities", Range::between(1, 255));
+    v.field("min_candidates", min_candidates, "fewer corners than this lower the threshold (halving)", Range::at_least(0));
+    v.field("min_threshold", min_threshold, "lowest threshold the halving reaches (>= threshold: off)", Range::between(1, 255));
+    v.field("pairs_at_threshold", pairs_at_threshold, "keyframe pairs match only keypoints passing threshold");
     v.field("octaves", octaves, "BRISK scale-space octaves (0: single scale)", Range::between(0, 8));
     v.field("pattern_scale", pattern_scale, "scale of the BRISK sampling pattern", Range::above(0));
     v.field("min_separation", min_separation, "suppression radius across layers [pixels x layer scale]", Range::at_least(0));

@@ -13,11 +13,28 @@
 namespace df {
 
 void set_opencv_threads(int threads) { cv::setNumThreads(std::max(1, threads)); }
+
+FrameFeatures with_response_at_least(const FrameFeatures& features, float min_response) {
+  FrameFeatures out;
+  for (int k = 0; k < features.size(); ++k)
+    if (features.keypoints[std::size_t(k)].response >= min_response) {
+      out.keypoints.push_back(features.keypoints[std::size_t(k)]);
+      out.descriptors.push_back(features.descriptors.row(k));
+    }
+  return out;
+}
+
+FrameFeatures features_for_pairs(const FrameFeatures& features, const KeypointOptions& options) {
+  const bool lowered = options.min_threshold < options.threshold;
+  return lowered && options.pairs_at_threshold ? with_response_at_least(features, float(options.threshold)) : features;
+}
 namespace {
 
 void check_options(const KeypointOptions& o) {
   auto fail = [](const std::string& what) { throw UsageError("features.keypoints." + what); };
   if (o.threshold < 0) fail("threshold must be >= 0");
+  if (o.min_threshold < 1) fail("min_threshold must be >= 1");
+  if (o.min_candidates < 0) fail("min_candidates must be >= 0");
   if (o.octaves < 0) fail("octaves must be >= 0");
   if (!(o.pattern_scale > 0)) fail("pattern_scale must be > 0");
   if (o.grid_cols < 1 || o.grid_rows < 1) fail("grid_cols and grid_rows must be >= 1");
@@ -163,6 +180,35 @@ struct BriskDetector::Impl {
     brisk->compute(blank, row, d);
     return row.empty() ? n : static_cast<int>(std::lround(row.front().pt.x));
   }
+
+  /// AGAST corners at `threshold` on every layer of the scale space that a described keypoint fits
+  /// in, into `candidates` (and candidates_cv, row for row), replacing what was there.
+  void detect_candidates(const ImageF& gray, int threshold, std::vector<Keypoint>& candidates) {
+    candidates.clear();
+    candidates_cv.clear();
+    for (std::size_t l = 0; l < scales.size(); ++l) {
+      const float s = scales[l];
+      const int border = borders[l];
+      if (gray.width() <= 2 * border || gray.height() <= 2 * border) continue;  // no described keypoint fits
+      if (l == 0) {
+        layer = gray8;
+      } else {
+        cv::resize(
+            gray8, layer,
+            cv::Size(static_cast<int>(std::lround(gray.width() / s)), static_cast<int>(std::lround(gray.height() / s))),
+            0, 0, cv::INTER_AREA);
+      }
+      layer_points.clear();
+      cv::AGAST(layer, layer_points, threshold, true, cv::AgastFeatureDetector::OAST_9_16);
+      for (const cv::KeyPoint& kp : layer_points) {
+        // Layer pixel centres sit at level-0 positions (x + ½)·s − ½ (pixel (0, 0) is a pixel centre).
+        const float x = (kp.pt.x + 0.5f) * s - 0.5f, y = (kp.pt.y + 0.5f) * s - 0.5f;
+        if (x < border || y < border || x >= gray.width() - border || y >= gray.height() - border) continue;
+        candidates.push_back({Eigen::Vector2f(x, y), kp.response, static_cast<int>(l)});
+        candidates_cv.emplace_back(x, y, kBriskBasicSize * s, -1.0f, kp.response, static_cast<int>(l));
+      }
+    }
+  }
 };
 
 BriskDetector::BriskDetector(const KeypointOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -193,31 +239,14 @@ FrameFeatures BriskDetector::detect(const ImageF& gray) {
   // as much per keypoint as a descriptor (≈ 4 ms for 700 candidates here), only for bucketing to
   // throw most of them away; so candidates are found here and only the kept ones are described.
   std::vector<Keypoint> candidates;
-  m.candidates_cv.clear();
-  for (std::size_t l = 0; l < m.scales.size(); ++l) {
-    const float s = m.scales[l];
-    const int border = m.borders[l];
-    if (gray.width() <= 2 * border || gray.height() <= 2 * border) continue;  // no described keypoint fits
-    if (l == 0) {
-      m.layer = m.gray8;
-    } else {
-      cv::resize(
-          m.gray8, m.layer,
-          cv::Size(static_cast<int>(std::lround(gray.width() / s)), static_cast<int>(std::lround(gray.height() / s))),
-          0, 0, cv::INTER_AREA);
-    }
-    m.layer_points.clear();
-    cv::AGAST(m.layer, m.layer_points, o.threshold, true, cv::AgastFeatureDetector::OAST_9_16);
-    for (const cv::KeyPoint& kp : m.layer_points) {
-      // Layer pixel centres sit at level-0 positions (x + ½)·s − ½ (pixel (0, 0) is a pixel centre).
-      const float x = (kp.pt.x + 0.5f) * s - 0.5f, y = (kp.pt.y + 0.5f) * s - 0.5f;
-      if (x < border || y < border || x >= gray.width() - border || y >= gray.height() - border) continue;
-      candidates.push_back({Eigen::Vector2f(x, y), kp.response, static_cast<int>(l)});
-      m.candidates_cv.emplace_back(x, y, kBriskBasicSize * s, -1.0f, kp.response, static_cast<int>(l));
-    }
+  // A low-contrast image is detected again at half the threshold, down to min_threshold.
+  for (int threshold = o.threshold;; threshold = std::max(o.min_threshold, threshold / 2)) {
+    m.detect_candidates(gray, threshold, candidates);
+    if (int(candidates.size()) >= o.min_candidates || threshold <= o.min_threshold) break;
   }
 
   const std::vector<int> keep = suppress_and_bucket(candidates, gray.width(), gray.height(), m.scales, o);
+
   m.kept.clear();
   for (int k : keep) m.kept.push_back(m.candidates_cv[static_cast<std::size_t>(k)]);
   if (m.kept.empty()) return out;

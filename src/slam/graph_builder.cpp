@@ -8,6 +8,7 @@
 #include "factors/photometric_factor.h"
 #include "factors/priors.h"
 #include "factors/reprojection_factor.h"
+#include "features/keypoints.h"
 #include "graph/between_factor.h"
 #include "graph/noise_model.h"
 #include "features/pair_matching.h"
@@ -76,7 +77,9 @@ int GraphBuilder::restore_pair(const std::shared_ptr<const MapKeyframe>& x, cons
 }
 
 int GraphBuilder::add_reprojection(Pair& p, Change& change) {
-  const PairMatches pm = match_pair(p.a->features(), p.b->features(), p.a->network()->level(0).camera, features_);
+  const PairMatches pm = match_pair(features_for_pairs(p.a->features(), features_.keypoints),
+                                    features_for_pairs(p.b->features(), features_.keypoints),
+                                    p.a->network()->level(0).camera, features_);
   add_reprojection(p, pm.pairs, change);
   return int(pm.pairs.size());
 }

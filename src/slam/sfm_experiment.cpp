@@ -149,7 +149,8 @@ SfmRun run_sfm(const std::vector<SfmKeyframe>& kfs, unsigned factors, const SfmO
   if (factors & kSfmReprojection) {
     BriskDetector detector(feature_options.keypoints);
     std::vector<FrameFeatures> features;
-    for (const SfmKeyframe& k : kfs) features.push_back(detector.detect(k.keyframe->level(0).image));
+    for (const SfmKeyframe& k : kfs)
+      features.push_back(features_for_pairs(detector.detect(k.keyframe->level(0).image), feature_options.keypoints));
     for (auto [i, j] : pairs) {
       if (j < i) continue;  // one matching per unordered pair, used in both directions
       const PairMatches pm = match_pair(features[i], features[j], kfs[i].keyframe->level(0).camera, feature_options);

@@ -105,6 +105,43 @@ TEST(Keypoints, ShiftedImageShiftsKeypoints) {
   EXPECT_GT(found, checked * 9 / 10);
 }
 
+TEST(Keypoints, ALowContrastImageIsDetectedAtALowerThreshold) {
+  // The rendered frame at a fifth of its contrast: at the fixed threshold only a few corners pass;
+  // the halving threshold finds enough to match again.
+  const ImageF& src = test::rendered_pair().image_i;
+  ImageF faint(src.width(), src.height());
+  for (int y = 0; y < src.height(); ++y)
+    for (int x = 0; x < src.width(); ++x) faint(x, y) = 0.5f + 0.2f * (src(x, y) - 0.5f);
+  KeypointOptions fixed, adaptive_options;
+  adaptive_options.min_threshold = 8;
+  BriskDetector adaptive_detector(adaptive_options), fixed_detector(fixed);
+  const FrameFeatures at_fixed = fixed_detector.detect(faint), adaptive = adaptive_detector.detect(faint);
+  std::printf("faint rendered frame: %d keypoints at the fixed threshold, %d with the halving one\n", at_fixed.size(),
+              adaptive.size());
+  EXPECT_LT(at_fixed.size(), 20);
+  EXPECT_GE(adaptive.size(), 80);
+  expect_well_formed(adaptive, faint);
+  // Keyframe pairs match only the keypoints that pass the detection threshold.
+  const FrameFeatures strong = features_for_pairs(adaptive, adaptive_options);
+  EXPECT_LT(strong.size(), adaptive.size());
+  for (const Keypoint& k : strong.keypoints) EXPECT_GE(k.response, float(adaptive_options.threshold));
+  expect_well_formed(strong, faint);
+  EXPECT_EQ(features_for_pairs(adaptive, fixed).size(), adaptive.size());  // no lowered threshold: all
+}
+
+TEST(Keypoints, ATexturedFrameIsDetectedAtTheThresholdAlone) {
+  // A real frame has hundreds of corners at the threshold: the halving never starts.
+  if (!test::have_real_clip()) GTEST_SKIP() << "real clip not found at " << test::real_clip_path();
+  const ImageF img = test::real_pair(0, 20).image_i;
+  KeypointOptions fixed, adaptive_options;
+  adaptive_options.min_threshold = 8;
+  BriskDetector adaptive_detector(adaptive_options), fixed_detector(fixed);
+  const FrameFeatures a = adaptive_detector.detect(img), b = fixed_detector.detect(img);
+  ASSERT_EQ(a.size(), b.size());
+  for (int k = 0; k < a.size(); ++k)
+    EXPECT_EQ(a.keypoints[static_cast<std::size_t>(k)].pixel, b.keypoints[static_cast<std::size_t>(k)].pixel);
+}
+
 TEST(Keypoints, TexturelessImageGivesNone) {
   BriskDetector detector;
   const FrameFeatures flat = detector.detect(ImageF(256, 192, 0.5f));
@@ -150,6 +187,9 @@ TEST(Keypoints, BadOptionsAreUsageErrors) {
   EXPECT_THROW(BriskDetector{o}, UsageError);
   o = KeypointOptions();
   o.grid_cols = 0;
+  EXPECT_THROW(BriskDetector{o}, UsageError);
+  o = KeypointOptions();
+  o.min_threshold = 0;
   EXPECT_THROW(BriskDetector{o}, UsageError);
 }
 
