@@ -17,9 +17,9 @@ struct KeypointOptions {
   /// again at half the threshold, and so on down to min_threshold (min_threshold ≥ threshold: off,
   /// the default). Rendered rooms at 256×192 gave keyframes 3–22 keypoints at 30, too few to match
   /// a loop that had come back to within 0.1 m and 6° of its start; at 8 the 600-frame office loops
-  /// close their loops (ATE 33.1 → 22.9 and 46.6 → 38.8 mm), but wide-baseline loops then cost two
-  /// 300-frame loops their 0.5 % (docs/features.md, "Low-contrast frames"). Textured frames (TUM
-  /// fr1/xyz: 600–900 candidates) are detected once either way.
+  /// close their loops (ATE 33.1 → 23.7 and 36.8 → 28.1 mm), but the seed-11 corridor's
+  /// wide-baseline loops take it past 0.5 % of its path (docs/features.md, "Low-contrast frames").
+  /// Textured frames (TUM fr1/xyz: 600–900 candidates) are detected once either way.
   int min_candidates = 150;
   int min_threshold = 30;
   /// The keyframe pairs' reprojection factors match only the keypoints whose corner score passes

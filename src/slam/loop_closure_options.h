@@ -39,10 +39,14 @@ struct LoopClosureOptions {
   double max_translation_ratio = 0.5;
   /// … and this rotation [deg] apart (the paper's "estimated pose distance").
   double max_rotation_deg = 30;
-  /// Loop edge: the tracked relative pose as a between factor, standard deviations [m], [deg]
-  /// (an alignment of the full image, as precise as the chain's photometric edges) …
-  double sigma_translation = 0.005;
-  double sigma_rotation_deg = 0.25;
+  /// Loop edge: the tracked relative pose as a between factor, standard deviations [m], [deg] …
+  /// 3 cm and 1.5° rather than the 5 mm and 0.25° of an alignment as precise as the chain's
+  /// photometric edges: loops close between views up to half a median depth apart, where the
+  /// tracked pose on predicted depth is off by centimetres, and the stiff edge pulled the map
+  /// towards it (2026-12-22: all twelve generated 300-frame loops within 0.5 % of their path,
+  /// 72.1 → 63.3 mm summed ATE; docs/slam.md, "Softer loop edges").
+  double sigma_translation = 0.03;
+  double sigma_rotation_deg = 1.5;
   /// … and reprojection factors on the PnP inliers in both directions (the paper's loop factors).
   bool reprojection = true;
   /// Solver iterations after a loop was closed (the whole chain moves).
