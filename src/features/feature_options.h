@@ -22,9 +22,10 @@ struct KeypointOptions {
   /// Textured frames (TUM fr1/xyz: 600–900 candidates) are detected once either way.
   int min_candidates = 150;
   int min_threshold = 30;
-  /// The keyframe pairs' reprojection factors match only the keypoints whose corner score passes
-  /// `threshold`; those found below it serve place recognition and loop verification. All of them
-  /// in the pairs made the generated corridor (seed 11) 10.0 → 18.8 mm (docs/features.md).
+  /// With a lowered threshold, the keyframe pairs' reprojection factors match only the keypoints
+  /// whose corner score passes `threshold` (the repeatable corners those factors were tuned on);
+  /// the weaker ones serve place recognition and loop verification. Matching all of them made
+  /// little difference on the generated loops (docs/features.md).
   bool pairs_at_threshold = true;
   /// BRISK scale-space octaves: layers at scales 1, 1.5, 2, 3, … (2 octaves: 4 layers, down to
   /// 85×64). 0: the single full-resolution layer, with which the widest fr1/xyz pair (frames

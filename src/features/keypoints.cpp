@@ -28,6 +28,7 @@ FrameFeatures features_for_pairs(const FrameFeatures& features, const KeypointOp
   const bool lowered = options.min_threshold < options.threshold;
   return lowered && options.pairs_at_threshold ? with_response_at_least(features, float(options.threshold)) : features;
 }
+
 namespace {
 
 void check_options(const KeypointOptions& o) {
@@ -246,7 +247,6 @@ FrameFeatures BriskDetector::detect(const ImageF& gray) {
   }
 
   const std::vector<int> keep = suppress_and_bucket(candidates, gray.width(), gray.height(), m.scales, o);
-
   m.kept.clear();
   for (int k : keep) m.kept.push_back(m.candidates_cv[static_cast<std::size_t>(k)]);
   if (m.kept.empty()) return out;

@@ -8,9 +8,9 @@
 #include "factors/photometric_factor.h"
 #include "factors/priors.h"
 #include "factors/reprojection_factor.h"
-#include "features/keypoints.h"
 #include "graph/between_factor.h"
 #include "graph/noise_model.h"
+#include "features/keypoints.h"
 #include "features/pair_matching.h"
 #include "slam/sfm_experiment.h"
 
