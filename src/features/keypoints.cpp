@@ -14,19 +14,16 @@ namespace df {
 
 void set_opencv_threads(int threads) { cv::setNumThreads(std::max(1, threads)); }
 
-FrameFeatures with_response_at_least(const FrameFeatures& features, float min_response) {
-  FrameFeatures out;
+const FrameFeatures& features_for_pairs(const FrameFeatures& features, const KeypointOptions& options,
+                                        FrameFeatures& subset) {
+  if (!(options.min_threshold < options.threshold && options.pairs_at_threshold)) return features;
+  subset = FrameFeatures();
   for (int k = 0; k < features.size(); ++k)
-    if (features.keypoints[std::size_t(k)].response >= min_response) {
-      out.keypoints.push_back(features.keypoints[std::size_t(k)]);
-      out.descriptors.push_back(features.descriptors.row(k));
+    if (features.keypoints[std::size_t(k)].response >= float(options.threshold)) {
+      subset.keypoints.push_back(features.keypoints[std::size_t(k)]);
+      subset.descriptors.push_back(features.descriptors.row(k));
     }
-  return out;
-}
-
-FrameFeatures features_for_pairs(const FrameFeatures& features, const KeypointOptions& options) {
-  const bool lowered = options.min_threshold < options.threshold;
-  return lowered && options.pairs_at_threshold ? with_response_at_least(features, float(options.threshold)) : features;
+  return subset;
 }
 
 namespace {

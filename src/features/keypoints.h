@@ -55,12 +55,11 @@ class BriskDetector {
   std::unique_ptr<Impl> impl_;
 };
 
-/// The keypoints (and their descriptors) with a corner score of at least `min_response`, in order.
-FrameFeatures with_response_at_least(const FrameFeatures& features, float min_response);
-
-/// What keyframe pairs match (KeypointOptions::pairs_at_threshold): the keypoints passing the
-/// detection threshold, or all of them.
-FrameFeatures features_for_pairs(const FrameFeatures& features, const KeypointOptions& options);
+/// What keyframe pairs match (KeypointOptions::pairs_at_threshold): with a lowered threshold, the
+/// keypoints whose corner score passes the detection threshold, written to `subset` and returned;
+/// otherwise `features` itself (no copy).
+const FrameFeatures& features_for_pairs(const FrameFeatures& features, const KeypointOptions& options,
+                                        FrameFeatures& subset);
 
 /// Sets OpenCV's thread pool, which is process-wide: the program calls it once at start
 /// (apps/thread_budget.cpp), never a constructor.

@@ -77,8 +77,9 @@ int GraphBuilder::restore_pair(const std::shared_ptr<const MapKeyframe>& x, cons
 }
 
 int GraphBuilder::add_reprojection(Pair& p, Change& change) {
-  const PairMatches pm = match_pair(features_for_pairs(p.a->features(), features_.keypoints),
-                                    features_for_pairs(p.b->features(), features_.keypoints),
+  FrameFeatures subset_a, subset_b;
+  const PairMatches pm = match_pair(features_for_pairs(p.a->features(), features_.keypoints, subset_a),
+                                    features_for_pairs(p.b->features(), features_.keypoints, subset_b),
                                     p.a->network()->level(0).camera, features_);
   add_reprojection(p, pm.pairs, change);
   return int(pm.pairs.size());

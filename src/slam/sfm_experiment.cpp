@@ -149,8 +149,10 @@ SfmRun run_sfm(const std::vector<SfmKeyframe>& kfs, unsigned factors, const SfmO
   if (factors & kSfmReprojection) {
     BriskDetector detector(feature_options.keypoints);
     std::vector<FrameFeatures> features;
-    for (const SfmKeyframe& k : kfs)
-      features.push_back(features_for_pairs(detector.detect(k.keyframe->level(0).image), feature_options.keypoints));
+    for (const SfmKeyframe& k : kfs) {
+      FrameFeatures detected = detector.detect(k.keyframe->level(0).image), subset;
+      features.push_back(features_for_pairs(detected, feature_options.keypoints, subset));
+    }
     for (auto [i, j] : pairs) {
       if (j < i) continue;  // one matching per unordered pair, used in both directions
       const PairMatches pm = match_pair(features[i], features[j], kfs[i].keyframe->level(0).camera, feature_options);

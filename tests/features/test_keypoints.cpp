@@ -122,11 +122,12 @@ TEST(Keypoints, ALowContrastImageIsDetectedAtALowerThreshold) {
   EXPECT_GE(adaptive.size(), 80);
   expect_well_formed(adaptive, faint);
   // Keyframe pairs match only the keypoints that pass the detection threshold.
-  const FrameFeatures strong = features_for_pairs(adaptive, adaptive_options);
+  FrameFeatures subset;
+  const FrameFeatures& strong = features_for_pairs(adaptive, adaptive_options, subset);
   EXPECT_LT(strong.size(), adaptive.size());
   for (const Keypoint& k : strong.keypoints) EXPECT_GE(k.response, float(adaptive_options.threshold));
   expect_well_formed(strong, faint);
-  EXPECT_EQ(features_for_pairs(adaptive, fixed).size(), adaptive.size());  // no lowered threshold: all
+  EXPECT_EQ(features_for_pairs(adaptive, fixed, subset).size(), adaptive.size());  // no lowered threshold: all
 }
 
 TEST(Keypoints, ATexturedFrameIsDetectedAtTheThresholdAlone) {
