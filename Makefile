@@ -38,7 +38,7 @@ test-tsan: setup
 	cmake --build $(TSAN_BUILD) --parallel $(JOBS) --target test_slam
 	TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$(CURDIR)/tests/slam/tsan.supp" \
 	  OMP_THREAD_LIMIT=1 ctest --test-dir $(TSAN_BUILD) --output-on-failure -j $(JOBS) \
-	  -R '^(MapKeyframe\.|System\.RealtimeModeMapsOnItsOwnThread|System\.MultiFrameInitialisationInRealtimeMode)'
+	  -R '^(MapKeyframe\.|TrackingWorker\.|System\.ReadingFramesAheadLeavesTheRunAsItIs|System\.RealtimeModeMapsOnItsOwnThread|System\.MultiFrameInitialisationInRealtimeMode)'
 
 # The HTML report of a run folder: make report RUN=runs/r1 [REPORT=runs/r1/report.html]
 RUN ?= demo_output

@@ -1,6 +1,5 @@
 #include "apps/run_job.h"
 
-#include "apps/last_frame_sequence.h"
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -76,8 +75,6 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
       live->set_groundtruth(std::move(gt));
     }
   }
-  LastFrameSequence source(*seq);
-
   net::NetOptions no = ctx.config.net;
   if (!a.model.empty()) no.model = a.model;
   const std::string model = no.model.empty() ? net::default_model_path() : no.model;
@@ -120,7 +117,7 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
   const GracefulStop graceful(stop);  // SIGINT / SIGTERM: stop, then write the outputs so far
   const bool tty = ::isatty(STDERR_FILENO);
   auto progress = [&](const RunProgress& p) {
-    if (live) live->on_progress(system, p, source.last_colour(), mapping_on_this_thread);
+    if (live) live->on_progress(system, p, p.colour ? *p.colour : ImageRgb8(), mapping_on_this_thread);
     if (a.quiet) return;
     if (p.total > 0)
       std::fprintf(stderr, "%sframe %d/%d  %.1f fps  keyframes %d  lost %d  dropped %d%s", tty ? "\r" : "", p.frame,
@@ -131,9 +128,9 @@ RunResult run_slam(Context& ctx, const RunArgs& a) {
     std::fflush(stderr);
   };
   if (live && a.view_wait) live->wait_for_client(stop);  // a stop here ends the run at its first frame
-  const RunReport report = run_sequence(source, pipeline, system, rs, progress);
+  const RunReport report = run_sequence(*seq, pipeline, system, rs, progress);
   if (!a.quiet && tty) std::fprintf(stderr, "\n");
-  if (live) live->on_finished(system, report, source.last_colour());
+  if (live) live->on_finished(system, report, report.last_colour);
   if (report.interrupted) spdlog::warn("interrupted after {} frames: writing the outputs of those", report.read);
 
   int tracked = 0;

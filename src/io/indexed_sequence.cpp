@@ -24,7 +24,7 @@ const FrameInfo& IndexedSequence::info(std::size_t i) const {
   return frames_[i];
 }
 
-Frame IndexedSequence::load(std::size_t i) const {
+Frame IndexedSequence::load_colour(std::size_t i) const {
   const FrameInfo& fi = info(i);
   Frame f;
   f.index = fi.index;
@@ -32,6 +32,12 @@ Frame IndexedSequence::load(std::size_t i) const {
   f.T_wc = fi.T_wc;
   f.colour = read_colour_image(fi.colour_path);
   check_image_size(f.colour.width(), f.colour.height(), calibration_.colour, fi.colour_path, "colour image");
+  return f;
+}
+
+Frame IndexedSequence::load(std::size_t i) const {
+  Frame f = load_colour(i);
+  const FrameInfo& fi = info(i);
   if (fi.has_depth()) {
     f.depth = read_depth_png(fi.depth_path, depth_units_per_metre_);
     check_image_size(f.depth->width(), f.depth->height(), calibration_.depth_camera(), fi.depth_path, "depth image");

@@ -23,6 +23,7 @@ class IndexedSequence : public Sequence {
   std::size_t size() const override { return frames_.size(); }
   const FrameInfo& info(std::size_t i) const override;
   Frame load(std::size_t i) const override;
+  Frame load_colour(std::size_t i) const override;
   std::optional<Frame> next() override;
 
  private:

@@ -77,6 +77,8 @@ class Sequence {
   /// Loads frame i < size(); throws InputError naming the file when an image is missing,
   /// unreadable or not of the calibration's size. Indexed sequences only.
   virtual Frame load(std::size_t i) const;
+  /// load(i) without the depth image (what a monocular run reads); by default load(i).
+  virtual Frame load_colour(std::size_t i) const { return load(i); }
 
   /// The next frame in order, or nullopt at the end (a camera ends only when it fails).
   /// Indexed sequences start at frame 0 and load() each frame in turn.

@@ -4,6 +4,12 @@
 // when the system is more than one frame interval behind), as a live camera would deliver them.
 // A frame whose image is missing or unreadable is skipped with a warning and counted; the run
 // stops early, with everything so far intact, when `stop` becomes true (SIGINT, SIGTERM).
+//
+// Offline, a reader thread loads and rectifies the next frames while the system works on the
+// current one (decoding the image and building its pyramid were 4 % of a run's wall time, with the
+// second core idle): frames still reach the system one by one in source order, so the run is the
+// same as without it. Realtime, frames are read on the calling thread, so that a frame is read
+// only when it is due.
 #include <atomic>
 #include <functional>
 #include <string>
@@ -19,6 +25,7 @@ struct RunSettings {
   bool realtime = false;   ///< pace frames at their timestamps and drop late ones
   int first_frame = 0;     ///< skip frames before this index (indexed sequences)
   int max_frames = 0;      ///< stop after this many frames read (0: all)
+  int read_ahead = 2;      ///< offline: frames the reader thread prepares ahead (0: read on the calling thread)
   const std::atomic<bool>* stop = nullptr;  ///< set to end the run early
 };
 
@@ -27,6 +34,7 @@ struct RunProgress {
   int total = 0;           ///< frames in the sequence (0 for streams)
   double fps = 0;          ///< frames processed per wall second so far
   int keyframes = 0, lost = 0, dropped = 0;
+  const ImageRgb8* colour = nullptr;  ///< the input image of the frame processed last (for a viewer)
 };
 
 struct RunReport {
@@ -38,6 +46,7 @@ struct RunReport {
   double wall_s = 0;    ///< [s] from the first frame to the end of System::finish
   std::vector<double> rectify_ms;  ///< per processed frame
   std::vector<std::string> warnings;
+  ImageRgb8 last_colour;           ///< the input image of the frame processed last
 };
 
 /// Runs `sequence` through `system` and calls system.finish(). Throws InputError naming the

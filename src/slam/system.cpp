@@ -56,6 +56,7 @@ System::System(const SystemConfig& config, const net::DepthNet& net, RunMode mod
       factor_set_(parse_factor_set(config.slam.mapping.factors)),
       init_mode_(parse_init_mode(config.slam.init.mode)),
       tracker_(config.tracker),
+      retracker_(config.tracker),
       detector_(std::make_unique<Detector>(config.features.keypoints)),
       places_(config.slam.loops.enabled || config.slam.loops.relocalise_by_appearance
                   ? std::make_shared<KeyframePlaces>(config.place)
@@ -399,6 +400,7 @@ const FrameRecord& System::add_frame(const std::shared_ptr<const SlamFrame>& fra
     std::lock_guard<std::mutex> lock(timing_mutex_);
     timings_.track.push_back(track_ms);
   }
+  // The re-trackings run on the worker while this thread maps (offline) and tracks the next frame.
   retrack_due(config_.slam.front_end.retrack_per_frame);
   if (mode_ == RunMode::kOffline) offline_mapping();
   return records_.back();
@@ -488,6 +490,7 @@ void System::finish() {
   }
   if (!mapper_.keyframes().empty() && !localize_) mapper_.finish(config_.slam.mapping.iterations_new_keyframe * 3);
   retrack_due(0, /*all=*/true);
+  finish_retracks();
 }
 
 int System::retracked() const {
@@ -495,41 +498,75 @@ int System::retracked() const {
 }
 
 void System::retrack_due(int budget, bool all) {
+  finish_retracks();  // one batch at a time
   const FrontEndOptions& fe = config_.slam.front_end;
   int first_active;
   {
     std::lock_guard<std::mutex> lock(keyframes_mutex_);
     first_active = int(keyframes_.size()) - config_.slam.mapping.active_window;
   }
+  std::vector<TrackingJob> jobs;
   for (int done = 0; !retrack_pending_.empty() && (all || done < budget); ++done) {
     const PendingRetrack p = retrack_pending_.front();
-    FrameRecord& r = records_[std::size_t(p.record)];
+    const FrameRecord& r = records_[std::size_t(p.record)];
     if (!all && r.keyframe >= first_active && int(retrack_pending_.size()) <= fe.retrack_max_pending) break;
+    // The last tracked frame waits: the next frame's tracking starts from its pose.
+    if (!all && last_tracked_ && p.record >= *last_tracked_) break;
     retrack_pending_.pop_front();
     if (r.new_keyframe) continue;  // made a keyframe by the network thread after it was tracked
-    const auto t0 = StageClock::now();
-    // From the pose at the current map (T_kc kept), against a keyframe's current depth; a second
-    // tracking that fails or fits clearly worse leaves the first.
-    auto retrack_against = [&](int k) {
-      std::shared_ptr<MapKeyframe> keyframe;
-      std::shared_ptr<const TrackingSnapshot> own;
+    // From the pose at the current map (T_kc kept), against a keyframe's current depth: the later
+    // keyframe when it is nearer in time, else its own (finish_retracks()).
+    const int next = fe.retrack_nearest_in_time ? later_keyframe_nearer_in_time(r) : -1;
+    const int k = next >= 0 ? next : r.keyframe;
+    std::shared_ptr<MapKeyframe> keyframe;
+    std::shared_ptr<const TrackingSnapshot> own;
+    {
+      std::lock_guard<std::mutex> lock(keyframes_mutex_);
+      keyframe = keyframes_[std::size_t(k)];
+      own = keyframes_[std::size_t(r.keyframe)]->snapshot();
+    }
+    RunningRetrack run{p.record, k, p.frame, keyframe->current_snapshot(), own->T_wk * r.T_kc};
+    jobs.push_back({p.frame, run.snapshot, run.T_wc_init});
+    retracks_running_.push_back(std::move(run));
+  }
+  if (!jobs.empty()) retracker_.start(std::move(jobs));
+}
+
+void System::finish_retracks() {
+  if (!retracker_.busy()) return;
+  const std::vector<TrackingOutcome> outcomes = retracker_.wait();
+  std::vector<RunningRetrack> running;
+  running.swap(retracks_running_);
+  const double max_drop = config_.slam.front_end.max_inlier_drop;
+  for (std::size_t j = 0; j < running.size(); ++j) {
+    const RunningRetrack& run = running[j];
+    FrameRecord& r = records_[std::size_t(run.record)];
+    if (r.new_keyframe) continue;  // made a keyframe by the network thread meanwhile
+    TrackResult t = outcomes[j].result;
+    double ms = outcomes[j].ms;
+    std::shared_ptr<const TrackingSnapshot> snap = run.snapshot;
+    int k = run.keyframe;
+    // A second tracking that fails or fits clearly worse leaves the first.
+    auto fits = [&](const TrackResult& x) { return !x.lost && x.inlier_ratio >= r.inlier_ratio - max_drop; };
+    if (!fits(t) && k != r.keyframe) {
+      const auto t0 = StageClock::now();
+      k = r.keyframe;
+      std::shared_ptr<MapKeyframe> own;
       {
         std::lock_guard<std::mutex> lock(keyframes_mutex_);
-        keyframe = keyframes_[std::size_t(k)];
-        own = keyframes_[std::size_t(r.keyframe)]->snapshot();
+        own = keyframes_[std::size_t(k)];
       }
-      const std::shared_ptr<const TrackingSnapshot> snap = keyframe->current_snapshot();
-      const TrackResult t = tracker_.track(*snap->problem, p.frame->pyramid, own->T_wk * r.T_kc);
-      if (t.lost || t.inlier_ratio < r.inlier_ratio - fe.max_inlier_drop) return false;
+      snap = own->current_snapshot();
+      t = tracker_.track(*snap->problem, run.frame->pyramid, run.T_wc_init);
+      ms += ms_since(t0);
+    }
+    if (fits(t)) {
       r.keyframe = k;
       r.T_kc = snap->T_wk.inverse() * t.T_wc;
       r.retracked = true;
-      return true;
-    };
-    const int next = fe.retrack_nearest_in_time ? later_keyframe_nearer_in_time(r) : -1;
-    if (next < 0 || !retrack_against(next)) retrack_against(r.keyframe);
+    }
     std::lock_guard<std::mutex> lock(timing_mutex_);
-    timings_.retrack.push_back(ms_since(t0));
+    timings_.retrack.push_back(ms);
   }
 }
 

@@ -29,6 +29,7 @@
 #include "slam/map_keyframe.h"
 #include "slam/mapper.h"
 #include "slam/slam_options.h"
+#include "slam/tracking_worker.h"
 #include "track/tracker.h"
 #include "track/tracker_options.h"
 
@@ -176,8 +177,14 @@ class System {
   void mapping_loop();
   SE3d world_pose(const FrameRecord& r) const;  ///< at the current snapshots
   /// Re-tracks kept frames (slam.front_end.retrack) whose keyframe left the active window, or past
-  /// retrack_max_pending, at most `budget` of them (all pending ones with `all`).
+  /// retrack_max_pending, at most `budget` of them (all pending ones with `all`; else not the last
+  /// tracked frame): starts them on the tracking worker at the current snapshots, after finish_retracks()
+  /// of the batch before. They run while this thread maps and tracks the next frame: nothing but
+  /// the records' output poses depends on them, and those are applied at the next call or finish().
   void retrack_due(int budget, bool all = false);
+  /// Waits for the re-trackings retrack_due() started and applies them to the records; one whose
+  /// later keyframe fitted worse is tracked against its own keyframe instead, on this thread.
+  void finish_retracks();
   /// The keyframe made first after r's frame when r was tracked against the one made last before
   /// it and the later one is nearer in time (slam.front_end.retrack_nearest_in_time); else −1.
   int later_keyframe_nearer_in_time(const FrameRecord& r) const;
@@ -195,6 +202,7 @@ class System {
   unsigned factor_set_;  ///< parsed slam.mapping.factors
   InitMode init_mode_;   ///< parsed slam.init.mode
   Tracker tracker_;
+  TrackingWorker retracker_;  ///< re-tracks kept frames while this thread maps (offline)
   struct Detector;
   std::unique_ptr<Detector> detector_;
   std::shared_ptr<KeyframePlaces> places_;  ///< null when neither global loops nor appearance relocalisation
@@ -229,6 +237,15 @@ class System {
     std::shared_ptr<const SlamFrame> frame;
   };
   std::deque<PendingRetrack> retrack_pending_;  ///< tracking thread's, in record order
+  /// The re-trackings running on retracker_, in its job order.
+  struct RunningRetrack {
+    int record;
+    int keyframe;  ///< the keyframe tracked against
+    std::shared_ptr<const SlamFrame> frame;
+    std::shared_ptr<const TrackingSnapshot> snapshot;
+    SE3d T_wc_init;
+  };
+  std::vector<RunningRetrack> retracks_running_;
   std::optional<int> last_tracked_;     ///< index into records_ of the last tracked frame
   std::optional<SE3d> velocity_;        ///< T_{prev-1}⁻¹ · T_prev
   int frames_since_keyframe_ = 0;

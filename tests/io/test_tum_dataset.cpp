@@ -83,6 +83,14 @@ TEST(TumDataset, OpensAssociatesAndInterpolates) {
   ASSERT_TRUE(f.depth);
   EXPECT_NEAR((*f.depth)(3, 2), 2.0f + 0.01f * (3 + kW * 2), 1e-4);
   EXPECT_EQ((*f.depth)(0, 0), 0.0f);
+  // load_colour: the same frame without its depth image (what a monocular run reads).
+  const Frame c = seq->load_colour(2);
+  EXPECT_EQ(c.index, 2);
+  EXPECT_DOUBLE_EQ(c.timestamp, 1.2);
+  EXPECT_EQ(c.colour(1, 1), f.colour(1, 1));
+  EXPECT_FALSE(c.depth);
+  ASSERT_TRUE(c.T_wc);
+  EXPECT_EQ(c.T_wc->translation(), f.T_wc->translation());
 
   // next() walks the same frames.
   auto s2 = open_sequence(dir.str(), IoOptions{});
@@ -168,6 +176,8 @@ TEST(TumDataset, ImagesOfTheWrongSizeOrTypeFailOnLoad) {
   const auto seq = open_tum(dir.str(), IoOptions{});
   EXPECT_INPUT_ERROR(seq->load(1), "rgb/1.png: colour image is 9x6 but the calibration is for 8x6");
   EXPECT_INPUT_ERROR(seq->load(0), "depth/0.png: depth image must be 16-bit");
+  EXPECT_INPUT_ERROR(seq->load_colour(1), "rgb/1.png: colour image is 9x6 but the calibration is for 8x6");
+  EXPECT_NO_THROW(seq->load_colour(0));  // its depth image is not read
   write_depth_png(dir / "depth/1.png", test::pattern_depth(4, 4), kTumDepthUnitsPerMetre, Overwrite::kYes);
   EXPECT_INPUT_ERROR(seq->load(2), "depth/1.png: depth image is 4x4");
 }

@@ -15,6 +15,7 @@
 #include "slam/graph_builder.h"
 #include "slam/map_keyframe.h"
 #include "slam/sfm_experiment.h"
+#include "slam/tracking_worker.h"
 #include "slam_test_data.h"
 
 namespace df {
@@ -182,6 +183,39 @@ TEST(MapKeyframe, SnapshotsStayConsistentUnderConcurrentPublishing) {
   }
   publisher.join();
   EXPECT_EQ(kf->snapshot()->version, 21u);
+}
+
+TEST(TrackingWorker, TracksABatchAsTheCallersTrackerWouldWhileTheCallerGoesOn) {
+  const Fixture f = open_fixture();
+  auto kf = keyframe_of(f, 0, 0);
+  const auto snap = kf->snapshot();
+  std::vector<TrackingJob> jobs;
+  for (int index : {2, 4, 6}) {
+    const Frame frame = f.seq->load(std::size_t(index));
+    jobs.push_back({f.pipeline->process(index, frame.timestamp, frame.colour, "test"), snap, snap->T_wk});
+  }
+  TrackingWorker worker{TrackerOptions()};
+  EXPECT_FALSE(worker.busy());
+  EXPECT_TRUE(worker.wait().empty());  // nothing started
+  worker.start(jobs);
+  EXPECT_TRUE(worker.busy());
+  EXPECT_THROW(worker.start(jobs), std::logic_error);  // one batch at a time
+  // This thread tracks the same jobs meanwhile, with a tracker of its own.
+  Tracker mine{TrackerOptions()};
+  std::vector<TrackResult> expected;
+  for (const TrackingJob& j : jobs) expected.push_back(mine.track(*j.snapshot->problem, j.frame->pyramid, j.T_wc_init));
+  const std::vector<TrackingOutcome> out = worker.wait();
+  EXPECT_FALSE(worker.busy());
+  ASSERT_EQ(out.size(), jobs.size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    EXPECT_FALSE(out[k].result.lost) << k;
+    EXPECT_EQ(out[k].result.T_wc.matrix(), expected[k].T_wc.matrix()) << k;
+    EXPECT_EQ(out[k].result.inlier_ratio, expected[k].inlier_ratio) << k;
+    EXPECT_GT(out[k].ms, 0.0) << k;
+  }
+  // The next batch.
+  worker.start({jobs[1]});
+  EXPECT_EQ(worker.wait().at(0).result.T_wc.matrix(), expected[1].T_wc.matrix());
 }
 
 /// Solver options of one iteration per update (the builder tests look at the graph, not the optimum).

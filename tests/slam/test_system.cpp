@@ -30,7 +30,7 @@ struct SystemRun {
 };
 
 SystemRun run_system(const std::string& folder, const SystemConfig& config, RunMode mode = RunMode::kOffline,
-               int max_frames = 0) {
+               int max_frames = 0, int read_ahead = RunSettings().read_ahead) {
   SystemRun r;
   r.seq = open_sequence(folder, IoOptions());
   r.system = std::make_unique<System>(config, test::shipped_network(), mode);
@@ -38,6 +38,7 @@ SystemRun run_system(const std::string& folder, const SystemConfig& config, RunM
                                                r.system->frame_levels());
   RunSettings s;
   s.max_frames = max_frames;
+  s.read_ahead = read_ahead;
   r.report = run_sequence(*r.seq, *r.pipeline, *r.system, s);
   return r;
 }
@@ -80,6 +81,24 @@ TEST(System, OfflineModeIsDeterministic) {
     EXPECT_EQ((ta[i].T_wc.translation() - tb[i].T_wc.translation()).norm(), 0.0) << i;
   }
   EXPECT_EQ(a.system->keyframes().size(), b.system->keyframes().size());
+}
+
+TEST(System, ReadingFramesAheadLeavesTheRunAsItIs) {
+  // The runner's reader thread (RunSettings::read_ahead) only moves the reading: the same frames,
+  // in the same order, give the same run as reading each when it is due.
+  const std::string seq = test::generated_sequence("office", "loop", kFrames, 11);
+  ASSERT_GT(RunSettings().read_ahead, 0);  // the default reads ahead
+  SystemRun ahead = run_system(seq, test::test_config(), RunMode::kOffline, 30);
+  SystemRun inline_ = run_system(seq, test::test_config(), RunMode::kOffline, 30, 0);
+  EXPECT_EQ(ahead.report.read, 30);
+  EXPECT_EQ(ahead.report.processed, inline_.report.processed);
+  EXPECT_EQ(ahead.report.rectify_ms.size(), inline_.report.rectify_ms.size());
+  EXPECT_EQ(ahead.report.last_colour.width(), 320);  // the input image, not the rectified one
+  const Trajectory ta = ahead.system->trajectory(), tb = inline_.system->trajectory();
+  ASSERT_EQ(ta.size(), tb.size());
+  for (std::size_t i = 0; i < ta.size(); ++i)
+    EXPECT_EQ((ta[i].T_wc.translation() - tb[i].T_wc.translation()).norm(), 0.0) << i;
+  EXPECT_EQ(ahead.system->retracked(), inline_.system->retracked());
 }
 
 TEST(System, RealtimeModeMapsOnItsOwnThread) {
