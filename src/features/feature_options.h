@@ -14,14 +14,15 @@ struct KeypointOptions {
   /// lower thresholds only add weak corners (fewer inliers per keypoint, docs/features.md).
   int threshold = 30;
   /// Low-contrast images: when fewer than min_candidates corners pass `threshold`, detection runs
-  /// again at half the threshold, and so on down to min_threshold (min_threshold ≥ threshold: off,
-  /// the default). Rendered rooms at 256×192 gave keyframes 3–22 keypoints at 30, too few to match
-  /// a loop that had come back to within 0.1 m and 6° of its start; at 8 the 600-frame office loops
-  /// close their loops (ATE 33.1 → 23.7 and 36.8 → 28.1 mm), but the seed-11 corridor's
-  /// wide-baseline loops take it past 0.5 % of its path (docs/features.md, "Low-contrast frames").
-  /// Textured frames (TUM fr1/xyz: 600–900 candidates) are detected once either way.
+  /// again at half the threshold, and so on down to min_threshold (min_threshold ≥ threshold: off).
+  /// Rendered rooms at 256×192 gave keyframes 3–22 keypoints at 30, too few to match a loop that
+  /// had come back to within 0.1 m and 6° of its start. 8, with loop edges that widen with the
+  /// views' distance (LoopClosureOptions::sigma_per_baseline), since 2026-12-22: the two 600-frame
+  /// office loops 33.1 → 24.4 and 36.8 → 25.8 mm, and on six loops generated afterwards with new
+  /// seeds 89.2 → 78.4 mm summed (one of them worse, 37.9 → 43.8 mm; docs/slam.md, "Low-contrast
+  /// keyframes by default"). Textured frames (TUM fr1/xyz: 600–900 candidates) are detected once.
   int min_candidates = 150;
-  int min_threshold = 30;
+  int min_threshold = 8;
   /// With a lowered threshold, the keyframe pairs' reprojection factors match only the keypoints
   /// whose corner score passes `threshold` (the repeatable corners those factors were tuned on);
   /// the weaker ones serve place recognition and loop verification. Matching all of them made

@@ -18,6 +18,10 @@ LoopCloser::LoopCloser(const LoopClosureOptions& options, int active_window, con
   if (!places_) throw std::invalid_argument("LoopCloser: no place index");
 }
 
+double loop_sigma_scale(const LoopClosureOptions& options, double distance_m, double median_depth_m) {
+  return 1 + options.sigma_per_baseline * distance_m / std::max(1e-3, median_depth_m);
+}
+
 std::vector<LoopRecord> LoopCloser::add_keyframe(const std::shared_ptr<MapKeyframe>& kf, const SE3d& T_wk,
                                                  const std::vector<std::shared_ptr<MapKeyframe>>& keyframes,
                                                  const std::function<SE3d(int)>& pose, GraphBuilder& builder,
@@ -52,8 +56,9 @@ std::vector<LoopRecord> LoopCloser::add_keyframe(const std::shared_ptr<MapKeyfra
           std::swap(s.keypoint_i, s.keypoint_j);
           pairs.push_back(s);
         }
-      builder.connect_loop(keyframes[std::size_t(pc.keyframe_id)], kf, m->T_kf, options_.sigma_translation,
-                           options_.sigma_rotation_deg * M_PI / 180.0, pairs, change);
+      const double widen = loop_sigma_scale(options_, m->T_kf.translation().norm(), cand.snapshot()->median_depth);
+      builder.connect_loop(keyframes[std::size_t(pc.keyframe_id)], kf, m->T_kf, widen * options_.sigma_translation,
+                           widen * options_.sigma_rotation_deg * M_PI / 180.0, pairs, change);
       LoopRecord r;
       r.frame = kf->frame().id;
       r.keyframe = id;

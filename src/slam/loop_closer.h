@@ -51,6 +51,12 @@ struct LoopStats {
   std::map<std::string, int> rejections;  ///< why candidates failed (to_string(PlaceRejection)) → count
 };
 
+/// The factor on a loop edge's standard deviations (LoopClosureOptions::sigma_per_baseline): 1 +
+/// sigma_per_baseline × distance / median depth, the views' distance [m] against the candidate's
+/// median depth [m] (floored at 1 mm). The farther apart the views, the less exact the pose
+/// tracked between them on predicted depth.
+double loop_sigma_scale(const LoopClosureOptions& options, double distance_m, double median_depth_m);
+
 class LoopCloser {
  public:
   /// `active_window`: keyframes this close to the new one (by id) are never candidates.

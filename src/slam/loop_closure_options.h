@@ -47,6 +47,11 @@ struct LoopClosureOptions {
   /// 72.1 → 63.3 mm summed ATE; docs/slam.md, "Softer loop edges").
   double sigma_translation = 0.03;
   double sigma_rotation_deg = 1.5;
+  /// … both times 1 + this × the views' distance / the candidate's median depth (0: fixed σ): at
+  /// the verifier's limit of half a depth, three times. With the keypoints of low-contrast frames
+  /// (features.keypoints.min_threshold) more loops close between distant views; fixed deviations
+  /// took the seed-11 corridor to 12.4 mm (0.53 %), widening to 11.5 mm (docs/slam.md).
+  double sigma_per_baseline = 4;
   /// … and reprojection factors on the PnP inliers in both directions (the paper's loop factors).
   bool reprojection = true;
   /// Solver iterations after a loop was closed (the whole chain moves).
@@ -72,6 +77,8 @@ struct LoopClosureOptions {
     v.field("max_rotation_deg", max_rotation_deg, "loop views at most this rotation [deg] apart", Range::above_up_to(0, 180));
     v.field("sigma_translation", sigma_translation, "loop edge: relative pose standard deviation [m]", Range::above(0));
     v.field("sigma_rotation_deg", sigma_rotation_deg, "loop edge: relative rotation standard deviation [deg]", Range::above(0));
+    v.field("sigma_per_baseline", sigma_per_baseline,
+            "loop edge: both deviations times 1 + this x distance / median depth (0: fixed)", Range::at_least(0));
     v.field("reprojection", reprojection, "loop edge: reprojection factors on the PnP inliers, both directions");
     v.field("iterations", iterations, "solver iterations after a closed loop", Range::between(1, 1000));
   }

@@ -89,6 +89,9 @@ TEST(Keypoints, ShiftedImageShiftsKeypoints) {
     for (int x = kShift; x < src.width(); ++x) shifted(x, y) = src(x - kShift, y);
   KeypointOptions o;
   o.max_keypoints = 100000;  // no bucketing, whose cells move with the shift
+  // At the threshold alone: whether it is halved depends on the corner count, which the content
+  // shifted out of the image and the flat border changes.
+  o.min_threshold = o.threshold;
   BriskDetector detector(o);
   const FrameFeatures a = detector.detect(src), b = detector.detect(shifted);
   int found = 0, checked = 0;
@@ -113,7 +116,8 @@ TEST(Keypoints, ALowContrastImageIsDetectedAtALowerThreshold) {
   for (int y = 0; y < src.height(); ++y)
     for (int x = 0; x < src.width(); ++x) faint(x, y) = 0.5f + 0.2f * (src(x, y) - 0.5f);
   KeypointOptions fixed, adaptive_options;
-  adaptive_options.min_threshold = 8;
+  fixed.min_threshold = fixed.threshold;  // off
+  EXPECT_EQ(adaptive_options.min_threshold, 8);  // the default halves down to 8
   BriskDetector adaptive_detector(adaptive_options), fixed_detector(fixed);
   const FrameFeatures at_fixed = fixed_detector.detect(faint), adaptive = adaptive_detector.detect(faint);
   std::printf("faint rendered frame: %d keypoints at the fixed threshold, %d with the halving one\n", at_fixed.size(),
@@ -135,7 +139,7 @@ TEST(Keypoints, ATexturedFrameIsDetectedAtTheThresholdAlone) {
   if (!test::have_real_clip()) GTEST_SKIP() << "real clip not found at " << test::real_clip_path();
   const ImageF img = test::real_pair(0, 20).image_i;
   KeypointOptions fixed, adaptive_options;
-  adaptive_options.min_threshold = 8;
+  fixed.min_threshold = fixed.threshold;  // off
   BriskDetector adaptive_detector(adaptive_options), fixed_detector(fixed);
   const FrameFeatures a = adaptive_detector.detect(img), b = fixed_detector.detect(img);
   ASSERT_EQ(a.size(), b.size());

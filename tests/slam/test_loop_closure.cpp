@@ -13,6 +13,7 @@
 #include "eval/alignment.h"
 #include "io/open_sequence.h"
 #include "slam/keyframe_places.h"
+#include "slam/loop_closer.h"
 #include "slam/run_evaluation.h"
 #include "slam/sequence_runner.h"
 #include "slam_test_data.h"
@@ -114,6 +115,17 @@ TEST(LoopClosure, ARevisitClosesAGlobalLoopAndLowersTheError) {
   RecordProperty("ate_without_mm", int(1000 * ate_off));
   RecordProperty("ate_with_mm", int(1000 * ate_on));
   EXPECT_LT(ate_on, kAteGain * ate_off) << "without " << ate_off << " m, with " << ate_on << " m";
+}
+
+TEST(LoopClosure, TheLoopEdgeWidensWithTheViewsDistance) {
+  LoopClosureOptions o;
+  o.sigma_per_baseline = 0;
+  EXPECT_EQ(loop_sigma_scale(o, 0.5, 2.0), 1.0);  // off: fixed deviations
+  o.sigma_per_baseline = 4;
+  EXPECT_EQ(loop_sigma_scale(o, 0.0, 2.0), 1.0);
+  EXPECT_DOUBLE_EQ(loop_sigma_scale(o, 0.5, 2.0), 2.0);  // a quarter of the depth apart: twice
+  EXPECT_DOUBLE_EQ(loop_sigma_scale(o, 1.0, 2.0), 3.0);  // half (the verifier's limit): three times
+  EXPECT_DOUBLE_EQ(loop_sigma_scale(o, 0.001, 0.0), 5.0);  // no valid depth: floored at 1 mm
 }
 
 TEST(LoopClosure, NoLoopIsAcceptedWithoutARevisit) {
