@@ -20,7 +20,8 @@ struct KeypointOptions {
   /// views' distance (LoopClosureOptions::sigma_per_baseline), since 2026-12-22: the two 600-frame
   /// office loops 33.1 → 24.4 and 36.8 → 25.8 mm, and on six loops generated afterwards with new
   /// seeds 89.2 → 78.4 mm summed (one of them worse, 37.9 → 43.8 mm; docs/slam.md, "Low-contrast
-  /// keyframes by default"). Textured frames (TUM fr1/xyz: 600–900 candidates) are detected once.
+  /// keyframes and widening loop edges by default"). Textured frames (TUM fr1/xyz: 600–900
+  /// candidates) are detected once.
   int min_candidates = 150;
   int min_threshold = 8;
   /// With a lowered threshold, the keyframe pairs' reprojection factors match only the keypoints

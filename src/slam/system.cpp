@@ -534,9 +534,9 @@ void System::retrack_due(int budget, bool all) {
 
 void System::finish_retracks() {
   if (!retracker_.busy()) return;
-  const std::vector<TrackingOutcome> outcomes = retracker_.wait();
   std::vector<RunningRetrack> running;
-  running.swap(retracks_running_);
+  running.swap(retracks_running_);  // first: a batch that threw leaves nothing behind
+  const std::vector<TrackingOutcome> outcomes = retracker_.wait();
   const double max_drop = config_.slam.front_end.max_inlier_drop;
   for (std::size_t j = 0; j < running.size(); ++j) {
     const RunningRetrack& run = running[j];

@@ -178,9 +178,9 @@ class System {
   SE3d world_pose(const FrameRecord& r) const;  ///< at the current snapshots
   /// Re-tracks kept frames (slam.front_end.retrack) whose keyframe left the active window, or past
   /// retrack_max_pending, at most `budget` of them (all pending ones with `all`; else not the last
-  /// tracked frame): starts them on the tracking worker at the current snapshots, after finish_retracks()
-  /// of the batch before. They run while this thread maps and tracks the next frame: nothing but
-  /// the records' output poses depends on them, and those are applied at the next call or finish().
+  /// tracked frame): starts them on the tracking worker at the current snapshots, once
+  /// finish_retracks() has taken the batch before. They run while this thread maps and tracks the
+  /// next frame: only the records' output poses depend on them, applied at the next call or finish().
   void retrack_due(int budget, bool all = false);
   /// Waits for the re-trackings retrack_due() started and applies them to the records; one whose
   /// later keyframe fitted worse is tracked against its own keyframe instead, on this thread.
@@ -202,7 +202,7 @@ class System {
   unsigned factor_set_;  ///< parsed slam.mapping.factors
   InitMode init_mode_;   ///< parsed slam.init.mode
   Tracker tracker_;
-  TrackingWorker retracker_;  ///< re-tracks kept frames while this thread maps (offline)
+  TrackingWorker retracker_;  ///< re-tracks kept frames beside this thread's mapping and tracking
   struct Detector;
   std::unique_ptr<Detector> detector_;
   std::shared_ptr<KeyframePlaces> places_;  ///< null when neither global loops nor appearance relocalisation
