@@ -525,9 +525,8 @@ void System::retrack_due(int budget, bool all) {
       keyframe = keyframes_[std::size_t(k)];
       own = keyframes_[std::size_t(r.keyframe)]->snapshot();
     }
-    RunningRetrack run{p.record, k, p.frame, keyframe->current_snapshot(), own->T_wk * r.T_kc};
-    jobs.push_back({p.frame, run.snapshot, run.T_wc_init});
-    retracks_running_.push_back(std::move(run));
+    retracks_running_.push_back({p.record, k, {p.frame, keyframe->current_snapshot(), own->T_wk * r.T_kc}});
+    jobs.push_back(retracks_running_.back().job);
   }
   if (!jobs.empty()) retracker_.start(std::move(jobs));
 }
@@ -544,7 +543,7 @@ void System::finish_retracks() {
     if (r.new_keyframe) continue;  // made a keyframe by the network thread meanwhile
     TrackResult t = outcomes[j].result;
     double ms = outcomes[j].ms;
-    std::shared_ptr<const TrackingSnapshot> snap = run.snapshot;
+    std::shared_ptr<const TrackingSnapshot> snap = run.job.snapshot;
     int k = run.keyframe;
     // A second tracking that fails or fits clearly worse leaves the first.
     auto fits = [&](const TrackResult& x) { return !x.lost && x.inlier_ratio >= r.inlier_ratio - max_drop; };
@@ -557,7 +556,7 @@ void System::finish_retracks() {
         own = keyframes_[std::size_t(k)];
       }
       snap = own->current_snapshot();
-      t = tracker_.track(*snap->problem, run.frame->pyramid, run.T_wc_init);
+      t = tracker_.track(*snap->problem, run.job.frame->pyramid, run.job.T_wc_init);
       ms += ms_since(t0);
     }
     if (fits(t)) {

@@ -240,10 +240,8 @@ class System {
   /// The re-trackings running on retracker_, in its job order.
   struct RunningRetrack {
     int record;
-    int keyframe;  ///< the keyframe tracked against
-    std::shared_ptr<const SlamFrame> frame;
-    std::shared_ptr<const TrackingSnapshot> snapshot;
-    SE3d T_wc_init;
+    int keyframe;     ///< the keyframe tracked against
+    TrackingJob job;  ///< what the worker was given
   };
   std::vector<RunningRetrack> retracks_running_;
   std::optional<int> last_tracked_;     ///< index into records_ of the last tracked frame
