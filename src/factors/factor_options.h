@@ -104,8 +104,20 @@ struct CodePriorOptions {
   /// the generated corridor, 34.5 → 30.7 mm on the 600-frame loop (docs/slam.md, 2026-12-18); 4
   /// was worse again on the real clip (16.2 mm).
   double sigma = 2.0;
+  /// [relative] The first keyframe's mean proximity is held at its prediction with this σ (a share
+  /// of it): monocular scale is the map's seventh gauge freedom, which the pose prior leaves open and
+  /// the weak code priors (σ 2) hold only loosely, so without it the whole map keeps sliding along
+  /// it and every code is relinearised again and again (factors/priors.h make_scale_prior). 0.003
+  /// rather than 0 (2026-12-22): the twelve generated loops ran at 34–62 instead of 18–57 frames/s
+  /// and their summed ATE fell 62.9 → 58.9 mm, but the seed-11 corridor went from 0.50 to 0.54 % of
+  /// its path, and the 600-frame loops got worse (docs/slam.md, "Holding the scale gauge"). 0: none.
+  double scale_sigma = 0.003;
 
-  void visit(OptionsVisitor& v) { v.field("sigma", sigma, "standard deviation of the zero-mean code prior", Range::above(0)); }
+  void visit(OptionsVisitor& v) {
+    v.field("sigma", sigma, "standard deviation of the zero-mean code prior", Range::above(0));
+    v.field("scale_sigma", scale_sigma, "relative sigma of the first keyframe's mean-proximity (scale) prior; 0: none",
+            Range::at_least(0));
+  }
 };
 
 struct PosePriorOptions {

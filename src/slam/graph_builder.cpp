@@ -54,6 +54,9 @@ void GraphBuilder::restore_keyframe(const MapKeyframe& kf, const SE3d& T_wk, con
                                : make_code_prior(kf.code_key(), int(kf.predicted_code().size()), factors_.code_prior));
   if (first_keyframe_) {
     change.factors.push_back(make_pose_prior(kf.pose_key(), gauge_pose, factors_.pose_prior));
+    if (factors_.code_prior.scale_sigma > 0)
+      change.factors.push_back(
+          make_scale_prior(kf.code_key(), *kf.network(), kf.predicted_code(), factors_.code_prior.scale_sigma));
     first_keyframe_ = false;
     gauge_pose_ = gauge_pose;
   }

@@ -32,10 +32,10 @@ TEST(FactorOptions, EveryFieldIsVisitedOnce) {
   o.visit(v);
   for (const char* name : {"photometric.huber_delta", "photometric.threads", "photometric.uncertainty_power", "photometric.pixel_share",
                            "geometric.samples", "geometric.resample", "geometric.seed", "reprojection.cauchy_scale",
-                           "code_prior.sigma", "pose_prior.sigma_rotation", "photometric.mask_occlusions",
+                           "code_prior.sigma", "code_prior.scale_sigma", "pose_prior.sigma_rotation", "photometric.mask_occlusions",
                            "photometric.occlusion_tolerance"})
     EXPECT_EQ(v.names.count(name), 1u) << name;
-  EXPECT_EQ(v.names.size(), 23u);
+  EXPECT_EQ(v.names.size(), 24u);
 }
 
 TEST(FactorOptions, DefaultsAreTheDocumentedOnes) {
@@ -49,6 +49,7 @@ TEST(FactorOptions, DefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(o.geometric.samples, 1000);
   EXPECT_FALSE(o.geometric.resample);
   EXPECT_DOUBLE_EQ(o.code_prior.sigma, 2.0);
+  EXPECT_DOUBLE_EQ(o.code_prior.scale_sigma, 0.003);
   // Level 0 (256×192) on both threads, coarser levels on one.
   EXPECT_EQ(o.photometric.threads_for(256 * 192), 2);
   EXPECT_EQ(o.photometric.threads_for(128 * 96), 1);

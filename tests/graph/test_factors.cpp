@@ -2,11 +2,13 @@
 // against central differences on the manifold, at random values; plus the pieces they are built of.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <sstream>
 
 #include "graph/between_factor.h"
 #include "graph/key.h"
+#include "graph/linear_form_prior_factor.h"
 #include "graph/linear_prior_factor.h"
 #include "graph/noise_model.h"
 #include "graph/numerical_jacobian.h"
@@ -111,6 +113,23 @@ TEST(VectorPriorFactor, JacobianMatchesNumerical) {
   const auto check = numerical::check_jacobians(f, v);
   EXPECT_TRUE(check.ok(kTol)) << check.report;
   EXPECT_TRUE(numerical::check_gradient(f, v).ok(kTol));
+}
+
+TEST(LinearFormPriorFactor, JacobianMatchesNumericalAndErrorIsTheForms) {
+  std::mt19937 rng(16);
+  Values v;
+  const Eigen::VectorXd x = test::random_vector(rng, 8), a = test::random_vector(rng, 8);
+  v.insert(Key::keyframe_code(0), x);
+  const LinearFormPriorFactor f(Key::keyframe_code(0), a, 0.3, 0.5);
+  EXPECT_NEAR(f.error(v), 0.5 * std::pow((a.dot(x) - 0.3) / 0.5, 2), 1e-12);
+  const auto check = numerical::check_jacobians(f, v);
+  EXPECT_TRUE(check.ok(kTol)) << check.report;
+  EXPECT_TRUE(numerical::check_gradient(f, v).ok(kTol));
+  EXPECT_THROW(LinearFormPriorFactor(Key::keyframe_code(0), Eigen::VectorXd(), 0, 1), std::invalid_argument);
+  EXPECT_THROW(LinearFormPriorFactor(Key::keyframe_code(0), a, 0, 0), std::invalid_argument);
+  Values wrong;
+  wrong.insert(Key::keyframe_code(0), test::random_vector(rng, 7));
+  EXPECT_THROW(f.error(wrong), std::invalid_argument);
 }
 
 TEST(PointProjectionFactor, JacobiansMatchNumerical) {

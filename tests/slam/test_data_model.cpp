@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <thread>
+#include <vector>
 
 #include "core/error.h"
 #include "core/image_ops.h"
@@ -12,6 +13,7 @@
 #include "io/open_sequence.h"
 #include "factors/geometric_factor.h"
 #include "factors/photometric_factor.h"
+#include "graph/linear_form_prior_factor.h"
 #include "slam/graph_builder.h"
 #include "slam/map_keyframe.h"
 #include "slam/sfm_experiment.h"
@@ -251,8 +253,8 @@ TEST(GraphBuilder, KeysFactorsAndTheCoarseToFineSchedule) {
   builder.add_keyframe(*b, b->snapshot()->T_wk, c);
   const int matches = builder.connect(a, b, false, c);
   EXPECT_GT(matches, 10);
-  // Code priors ×2, the gauge prior, photometric ×2 and reprojection ×2.
-  EXPECT_EQ(c.factors.size(), 7u);
+  // Code priors ×2, the gauge's pose and scale priors, photometric ×2 and reprojection ×2.
+  EXPECT_EQ(c.factors.size(), 8u);
   EXPECT_TRUE(c.values.contains(Key::keyframe_pose(1)));
   EXPECT_TRUE(c.values.contains(Key::keyframe_code(1)));
   UpdateStats s = solver.update(c.factors, c.values, c.remove);
@@ -276,7 +278,7 @@ TEST(GraphBuilder, KeysFactorsAndTheCoarseToFineSchedule) {
     for (FactorId id : next.remove) EXPECT_NO_THROW(solver.factor(id));
     s = solver.update(next.factors, next.values, next.remove);
     builder.commit(next, s);
-    EXPECT_EQ(solver.num_factors(), 7u);
+    EXPECT_EQ(solver.num_factors(), 8u);
   }
   EXPECT_EQ(builder.pairs_in_schedule(), 0);
   GraphBuilder::Change none;
@@ -284,6 +286,28 @@ TEST(GraphBuilder, KeysFactorsAndTheCoarseToFineSchedule) {
   EXPECT_TRUE(none.empty());
   const auto edges = builder.edges();
   EXPECT_EQ(edges.size(), 2u);  // photometric and reprojection between 0 and 1
+}
+
+TEST(GraphBuilder, TheFirstKeyframeAloneHoldsTheGaugeIncludingTheScale) {
+  const Fixture f = open_fixture();
+  auto a = keyframe_of(f, 0, 0), b = keyframe_of(f, 1, 6);
+  for (const double scale_sigma : {0.0, 0.003}) {
+    FactorOptions fo;
+    fo.code_prior.scale_sigma = scale_sigma;
+    GraphBuilder builder(MappingOptions(), fo, FeatureOptions(), parse_factor_set("pho"), 3);
+    GraphBuilder::Change first, second;
+    builder.add_keyframe(*a, a->snapshot()->T_wk, first);
+    builder.add_keyframe(*b, b->snapshot()->T_wk, second);
+    // The first: its code prior, the pose prior and (scale_sigma > 0) the scale prior; the second: its code prior.
+    ASSERT_EQ(first.factors.size(), scale_sigma > 0 ? 3u : 2u) << scale_sigma;
+    EXPECT_EQ(second.factors.size(), 1u);
+    if (scale_sigma == 0) continue;
+    const auto* scale = dynamic_cast<const LinearFormPriorFactor*>(first.factors[2].get());
+    ASSERT_NE(scale, nullptr);
+    EXPECT_EQ(scale->keys(), std::vector<Key>{Key::keyframe_code(0)});
+    // Zero at the predicted code, where the code variable starts.
+    EXPECT_LT(scale->error(first.values), 1e-6);
+  }
 }
 
 TEST(GraphBuilder, TheScheduleStopsAtTheFinestLevel) {
