@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include "core/proximity.h"
+#include "factors/keyframe.h"
+
 namespace df {
 
 std::shared_ptr<VectorPriorFactor> make_code_prior(Key code, int code_size, const CodePriorOptions& options) {
@@ -24,10 +27,11 @@ std::shared_ptr<LinearFormPriorFactor> make_scale_prior(Key code, const Keyframe
   Eigen::VectorXd a = Eigen::VectorXd::Zero(C);
   double mean = 0;
   int n = 0;
+  // Decoded here in double rather than by Keyframe::proximity_image, which rounds each p to float.
   for (int idx = 0; idx < l.width() * l.height(); ++idx) {
     const Eigen::Map<const Eigen::VectorXf> J(l.jacobian(idx, C), C);
     const double p = double(l.p0.data()[idx]) + double(J.dot(c));
-    if (!(p > 0 && p < 1)) continue;
+    if (!valid_proximity(p)) continue;
     a += J.cast<double>();
     mean += p;
     ++n;

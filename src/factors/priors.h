@@ -7,13 +7,14 @@
 
 #include "core/se3.h"
 #include "factors/factor_options.h"
-#include "factors/keyframe.h"
 #include "graph/key.h"
 #include "graph/linear_form_prior_factor.h"
 #include "graph/pose_prior_factor.h"
 #include "graph/vector_prior_factor.h"
 
 namespace df {
+
+class Keyframe;
 
 /// c ~ N(0, σ² I) on `code` of `code_size` entries.
 std::shared_ptr<VectorPriorFactor> make_code_prior(Key code, int code_size, const CodePriorOptions& options = {});
